@@ -1,0 +1,248 @@
+//! Building rotations from directions (Unity's LookRotation / FromToRotation / RotateTowards,
+//! Unreal's FindBetween) and comparing rotations (Quaternion.Angle, ±q equality).
+
+use crate::{Error, Matrix3, Quaternion, Real, Vector3};
+
+/// a·b − c·d with one rounding instead of three, so the cross product of nearly parallel
+/// vectors keeps its digits (f32: exact products in f64; f64: Dekker's two-product).
+#[inline]
+fn diff_of_products<T: Real>(a: T, b: T, c: T, d: T) -> T {
+    if core::mem::size_of::<T>() == 4 {
+        let (a, b, c, d) = (a.to_f64(), b.to_f64(), c.to_f64(), d.to_f64());
+        return T::from_f64(a * b - c * d);
+    }
+    let (p1, e1) = two_product(a.to_f64(), b.to_f64());
+    let (p2, e2) = two_product(c.to_f64(), d.to_f64());
+    T::from_f64((p1 - p2) + (e1 - e2))
+}
+
+/// The exact product a·b as p + e (Dekker/Veltkamp splitting; no FMA needed).
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    const SPLIT: f64 = 134_217_729.0; // 2^27 + 1
+    let p = a * b;
+    let split = |x: f64| {
+        let t = SPLIT * x;
+        let hi = t - (t - x);
+        (hi, x - hi)
+    };
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    (p, e)
+}
+
+/// a × b with each component correctly rounded (see [`diff_of_products`]).
+#[inline]
+fn accurate_cross<T: Real>(a: Vector3<T>, b: Vector3<T>) -> Vector3<T> {
+    Vector3::new(
+        diff_of_products(a.y, b.z, a.z, b.y),
+        diff_of_products(a.z, b.x, a.x, b.z),
+        diff_of_products(a.x, b.y, a.y, b.x),
+    )
+}
+
+/// Multiplies by a power of two so the largest component is near 1: exact, so directions are
+/// untouched, and squares can neither overflow nor underflow afterwards.
+fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
+    let m = v.max_abs().to_f64();
+    if m == 0.0 || !m.is_finite() {
+        return v;
+    }
+    let mut exp = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let mut w = v.cast::<f64>();
+    if exp == -1023 {
+        // Subnormal: lift into the normal range first (exact).
+        w *= 18_014_398_509_481_984.0; // 2^54
+        exp = ((w.max_abs().to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    }
+    let factor = f64::from_bits(((1023 - exp) as u64) << 52);
+    (w * factor).cast::<T>()
+}
+
+impl<T: Real> Quaternion<T> {
+    /// The rotation whose matrix has the given columns: it maps +X, +Y, +Z to `x`, `y`, `z`.
+    /// Precondition: the three form a right-handed orthonormal basis.
+    ///
+    /// ```
+    /// use putar::{Quat, Vec3};
+    /// let q = Quat::from_axes(Vec3::Y, -Vec3::X, Vec3::Z);
+    /// assert!(q.abs_diff_eq(Quat::from_rotation_z(core::f32::consts::FRAC_PI_2), 1e-6));
+    /// ```
+    #[inline]
+    pub fn from_axes(x: Vector3<T>, y: Vector3<T>, z: Vector3<T>) -> Self {
+        Self::from_mat3(&Matrix3::from_cols(x, y, z))
+    }
+
+    /// The rotation that turns +Z to `forward` and +Y towards `up` (Unity's
+    /// `Quaternion.LookRotation`; the same numbers in any handedness). Neither vector needs to
+    /// be unit.
+    ///
+    /// Degenerate input does not panic: a zero `forward` gives the identity (what Unity does),
+    /// and `up` parallel to `forward` gives the from-to rotation of +Z onto `forward`.
+    /// [`Quaternion::try_look_rotation`] reports a zero or non-finite `forward` as an error.
+    ///
+    /// ```
+    /// use putar::{Quat, Vec3};
+    /// let q = Quat::look_rotation(Vec3::X, Vec3::Y);
+    /// assert!((q * Vec3::Z).abs_diff_eq(Vec3::X, 1e-6));
+    /// assert!((q * Vec3::Y).abs_diff_eq(Vec3::Y, 1e-6));
+    /// ```
+    pub fn look_rotation(forward: Vector3<T>, up: Vector3<T>) -> Self {
+        match Self::try_look_rotation(forward, up) {
+            Ok(q) => q,
+            Err(Error::NonFinite { .. }) => Self::NAN,
+            Err(_) => Self::IDENTITY,
+        }
+    }
+
+    /// Checked [`Quaternion::look_rotation`]: errors for a zero or non-finite `forward` or a
+    /// non-finite `up`; `up` zero or parallel to `forward` falls back to the from-to rotation
+    /// of +Z onto `forward` (documented, not an error).
+    ///
+    /// ```
+    /// use putar::{Error, Quat, Vec3};
+    /// assert!(matches!(Quat::try_look_rotation(Vec3::ZERO, Vec3::Y), Err(Error::ZeroLength { .. })));
+    /// let q = Quat::try_look_rotation(Vec3::Y, Vec3::Y).unwrap();
+    /// assert!((q * Vec3::Z).abs_diff_eq(Vec3::Y, 1e-6));
+    /// ```
+    pub fn try_look_rotation(forward: Vector3<T>, up: Vector3<T>) -> Result<Self, Error> {
+        if !up.is_finite() {
+            return Err(Error::NonFinite { what: "up vector" });
+        }
+        let z = forward.try_normalize_named("forward vector")?;
+        let right = up.cross(z);
+        match right.try_normalize_named("up × forward") {
+            Ok(x) => {
+                let y = z.cross(x);
+                Ok(Self::from_axes(x, y, z).normalize())
+            }
+            Err(_) => Ok(Self::from_to_rotation(Vector3::Z, z)),
+        }
+    }
+
+    /// The shortest rotation taking the direction of `from` to the direction of `to` (Unity's
+    /// `FromToRotation`, Unreal's `FindBetween`). Neither vector needs to be unit.
+    ///
+    /// Exact for parallel vectors (identity); for exactly opposite vectors a 180° turn about
+    /// `from.any_orthonormal()`. Near-opposite vectors stay accurate: the cross product is
+    /// computed with one rounding and the scalar part as |a×b|²/(|a||b| − a·b), which avoids
+    /// the cancellation in |a||b| + a·b (within 1e-6 rad in f32 for vectors 1e-7 rad from
+    /// antiparallel). Precondition: both non-zero and finite (see
+    /// [`Quaternion::try_from_to_rotation`]).
+    ///
+    /// ```
+    /// use putar::{Quat, Vec3};
+    /// let q = Quat::from_to_rotation(Vec3::X, Vec3::new(0.0, 2.0, 0.0));
+    /// assert!((q * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
+    /// let flip = Quat::from_to_rotation(Vec3::X, -Vec3::X);
+    /// assert!((flip * Vec3::X).abs_diff_eq(-Vec3::X, 1e-6));
+    /// ```
+    #[inline]
+    pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
+        let d = from.dot(to);
+        let nn = (from.length_squared() * to.length_squared()).sqrt();
+        if d >= T::ZERO {
+            Self::from_scalar_vector(nn + d, from.cross(to)).normalize()
+        } else {
+            Self::from_to_obtuse(from, to, d, nn)
+        }
+    }
+
+    #[inline(never)]
+    fn from_to_obtuse(from: Vector3<T>, to: Vector3<T>, d: T, nn: T) -> Self {
+        let c = accurate_cross(from, to);
+        let c2 = c.length_squared();
+        if c2 == T::ZERO {
+            // Exactly opposite: any perpendicular axis works; this one is deterministic.
+            return Self::pure(from.any_orthonormal());
+        }
+        // Lagrange: |a|²|b|² − (a·b)² = |a×b|², so |a||b| + a·b = |a×b|² / (|a||b| − a·b).
+        Self::from_scalar_vector(c2 / (nn - d), c).normalize()
+    }
+
+    /// Checked [`Quaternion::from_to_rotation`]: errors for zero or non-finite vectors. Any
+    /// magnitude works (inputs are rescaled by powers of two, which is exact).
+    ///
+    /// ```
+    /// use putar::{Error, Quat, Vec3};
+    /// assert!(matches!(Quat::try_from_to_rotation(Vec3::ZERO, Vec3::X), Err(Error::ZeroLength { .. })));
+    /// let q = Quat::try_from_to_rotation(Vec3::new(1e30, 0.0, 0.0), Vec3::new(0.0, 1e-30, 0.0)).unwrap();
+    /// assert!((q * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
+    /// ```
+    pub fn try_from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Result<Self, Error> {
+        for (v, what) in [(from, "from vector"), (to, "to vector")] {
+            if !v.is_finite() {
+                return Err(Error::NonFinite { what });
+            }
+            if v.max_abs() == T::ZERO {
+                return Err(Error::ZeroLength { what, length: 0.0 });
+            }
+        }
+        Ok(Self::from_to_rotation(rescale_pow2(from), rescale_pow2(to)))
+    }
+
+    /// The angle in [0, π] of the rotation taking `self` to `other` (Unity's
+    /// `Quaternion.Angle` in radians). q and −q are the same rotation: the angle between them is 0.
+    /// Computed as 2 atan2(|v|, |w|) of q̄₁q₂, accurate for tiny and near-π angles.
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// let a = DQuat::from_rotation_x(0.25);
+    /// assert!((a.angle_between(DQuat::from_rotation_x(1.0)) - 0.75).abs() < 1e-15);
+    /// assert_eq!(a.angle_between(-a), 0.0);
+    /// ```
+    #[inline]
+    pub fn angle_between(self, other: Self) -> T {
+        (self.conjugate() * other).angle()
+    }
+
+    /// Rotates `self` towards `target` by at most `max_angle` radians along the shortest arc,
+    /// without overshooting (Unity's `RotateTowards`). A negative `max_angle` moves away, up to
+    /// the rotation opposite to `target`.
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// let q = DQuat::IDENTITY.rotate_towards(DQuat::from_rotation_y(1.0), 0.25);
+    /// assert!(q.abs_diff_eq(DQuat::from_rotation_y(0.25), 1e-15));
+    /// let done = DQuat::IDENTITY.rotate_towards(DQuat::from_rotation_y(1.0), 5.0);
+    /// assert!(done.abs_diff_eq(DQuat::from_rotation_y(1.0), 1e-15));
+    /// ```
+    pub fn rotate_towards(self, target: Self, max_angle: T) -> Self {
+        let angle = self.angle_between(target);
+        if angle == T::ZERO {
+            return target;
+        }
+        let t = (max_angle / angle).min(T::ONE).max((angle - T::PI) / angle);
+        if t == T::ONE {
+            return target;
+        }
+        self.slerp(target, t)
+    }
+
+    /// True when the rotation angle is at most `tolerance` radians (±q alike).
+    ///
+    /// ```
+    /// use putar::Quat;
+    /// assert!(Quat::from_rotation_z(1e-5).is_near_identity(1e-4));
+    /// assert!((-Quat::IDENTITY).is_near_identity(0.0));
+    /// ```
+    #[inline]
+    pub fn is_near_identity(self, tolerance: T) -> bool {
+        self.angle() <= tolerance
+    }
+
+    /// True when `self` and `other` are the same rotation within `angle_tolerance` radians
+    /// (q and −q are equal here, unlike `==`).
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// let q = DQuat::from_rotation_x(2.0);
+    /// assert!(q.rotation_eq(-q, 1e-12));
+    /// assert!(!q.rotation_eq(DQuat::from_rotation_x(2.001), 1e-4));
+    /// ```
+    #[inline]
+    pub fn rotation_eq(self, other: Self, angle_tolerance: T) -> bool {
+        self.angle_between(other) <= angle_tolerance
+    }
+}

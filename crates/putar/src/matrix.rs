@@ -1,0 +1,244 @@
+//! Quaternion ⇄ rotation matrix (section II.C.4 of the paper, with errata 3 and 4 fixed).
+
+use crate::sym4::dominant_eigenvector;
+use crate::{Error, Matrix3, Matrix4, Quaternion, Real, Vector3};
+
+impl<T: Real> Quaternion<T> {
+    /// The rotation matrix of a unit quaternion, for column vectors (`M v == q * v`):
+    ///
+    /// ```text
+    /// | 1−2y²−2z²   2xy−2zw    2xz+2yw  |
+    /// | 2xy+2zw     1−2x²−2z²  2yz−2xw  |
+    /// | 2xz−2yw     2yz+2xw    1−2x²−2y²|
+    /// ```
+    ///
+    /// The paper's table is the transpose (row vectors, `v M`), and its row 1, column 3 entry
+    /// `2x − 2yw` should read `2xz − 2yw` (erratum 3).
+    ///
+    /// ```
+    /// use putar::{DQuat, DVec3};
+    /// let q = DQuat::from_rotation_z(0.3);
+    /// let v = DVec3::new(1.0, 2.0, 3.0);
+    /// assert!((q.to_mat3() * v).abs_diff_eq(q * v, 1e-15));
+    /// ```
+    #[inline]
+    pub fn to_mat3(self) -> Matrix3<T> {
+        let (x, y, z, w) = (self.x, self.y, self.z, self.w);
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        Matrix3::from_cols(
+            Vector3::new(T::ONE - (yy + zz), xy + wz, xz - wy),
+            Vector3::new(xy - wz, T::ONE - (xx + zz), yz + wx),
+            Vector3::new(xz + wy, yz - wx, T::ONE - (xx + yy)),
+        )
+    }
+
+    /// The 4×4 homogeneous rotation matrix (no translation).
+    ///
+    /// ```
+    /// let m = putar::Quat::IDENTITY.to_mat4();
+    /// assert_eq!(m, putar::Mat4::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn to_mat4(self) -> Matrix4<T> {
+        Matrix4::from_mat3_translation(self.to_mat3(), Vector3::ZERO)
+    }
+
+    /// The unit quaternion of a rotation matrix (the paper's `MatToQuat`, corrected).
+    ///
+    /// Shepperd's method: branch on the largest of the trace and the three diagonal entries, so
+    /// the square root is always taken of a number ≥ 1 and 180° rotations (trace −1) are exact.
+    /// The paper's code computes w in the non-trace branches as (m[i][k] − m[k][i]) s; the
+    /// right term is (m[j][k] − m[k][j]) s (erratum 4).
+    ///
+    /// Precondition: `m` is a rotation matrix (orthonormal, det +1). For unchecked input use
+    /// [`Quaternion::try_from_mat3`] or [`Quaternion::from_mat3_nearest`].
+    ///
+    /// ```
+    /// use putar::{DMat3, DQuat, DVec3};
+    /// // 180° about +Y: trace −1, the case the paper's code gets wrong.
+    /// let m = DMat3::from_diagonal(DVec3::new(-1.0, 1.0, -1.0));
+    /// assert_eq!(DQuat::from_mat3(&m), DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0));
+    /// ```
+    #[inline]
+    pub fn from_mat3(m: &Matrix3<T>) -> Self {
+        let (m00, m10, m20) = (m.x_axis.x, m.x_axis.y, m.x_axis.z);
+        let (m01, m11, m21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
+        let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
+        let trace = m00 + m11 + m22;
+        if trace >= m00 && trace >= m11 && trace >= m22 {
+            let r = (T::ONE + trace).sqrt();
+            let s = T::HALF / r;
+            Self::from_xyzw(
+                (m21 - m12) * s,
+                (m02 - m20) * s,
+                (m10 - m01) * s,
+                r * T::HALF,
+            )
+        } else if m00 >= m11 && m00 >= m22 {
+            let r = (T::ONE + m00 - m11 - m22).sqrt();
+            let s = T::HALF / r;
+            Self::from_xyzw(
+                r * T::HALF,
+                (m01 + m10) * s,
+                (m02 + m20) * s,
+                (m21 - m12) * s,
+            )
+        } else if m11 >= m22 {
+            let r = (T::ONE - m00 + m11 - m22).sqrt();
+            let s = T::HALF / r;
+            Self::from_xyzw(
+                (m01 + m10) * s,
+                r * T::HALF,
+                (m12 + m21) * s,
+                (m02 - m20) * s,
+            )
+        } else {
+            let r = (T::ONE - m00 - m11 + m22).sqrt();
+            let s = T::HALF / r;
+            Self::from_xyzw(
+                (m02 + m20) * s,
+                (m12 + m21) * s,
+                r * T::HALF,
+                (m10 - m01) * s,
+            )
+        }
+    }
+
+    /// The unit quaternion of the rotation part (upper-left 3×3) of a 4×4 matrix.
+    ///
+    /// ```
+    /// assert_eq!(putar::Quat::from_mat4(&putar::Mat4::IDENTITY), putar::Quat::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn from_mat4(m: &Matrix4<T>) -> Self {
+        Self::from_mat3(&m.to_mat3())
+    }
+
+    /// Checked conversion: [`Error::NonFinite`] for NaN/∞ entries and [`Error::NotARotation`]
+    /// when det ≤ 0 or max |MᵀM − I| exceeds [`Real::ORTHO_TOLERANCE`] (1e-3 for f32, 1e-6
+    /// for f64); the error carries the determinant and the measured deviation. The result is
+    /// normalized.
+    ///
+    /// ```
+    /// use putar::{DMat3, DQuat, DVec3, Error};
+    /// let mirror = DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0));
+    /// let err = DQuat::try_from_mat3(&mirror).unwrap_err();
+    /// assert!(matches!(err, Error::NotARotation { determinant, .. } if determinant == -1.0));
+    /// ```
+    pub fn try_from_mat3(m: &Matrix3<T>) -> Result<Self, Error> {
+        Self::try_from_mat3_with_tolerance(m, T::ORTHO_TOLERANCE)
+    }
+
+    /// [`Quaternion::try_from_mat3`] with an explicit tolerance on max |MᵀM − I|.
+    ///
+    /// ```
+    /// use putar::{DMat3, DQuat, DVec3};
+    /// let squashed = DMat3::from_diagonal(DVec3::new(1.0, 1.0, 1.01));
+    /// assert!(DQuat::try_from_mat3_with_tolerance(&squashed, 0.1).is_ok());
+    /// assert!(DQuat::try_from_mat3_with_tolerance(&squashed, 1e-3).is_err());
+    /// ```
+    pub fn try_from_mat3_with_tolerance(m: &Matrix3<T>, tolerance: T) -> Result<Self, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFinite {
+                what: "rotation matrix",
+            });
+        }
+        let det = m.determinant();
+        let dev = m.orthonormality_error();
+        if det <= T::ZERO || !(dev <= tolerance) {
+            return Err(Error::NotARotation {
+                determinant: det.to_f64(),
+                orthonormality_error: dev.to_f64(),
+                tolerance: tolerance.to_f64(),
+            });
+        }
+        Ok(Self::from_mat3(m).normalize())
+    }
+
+    /// The rotation nearest (in the Frobenius norm) to any matrix with positive determinant:
+    /// the orthogonal polar factor's quaternion, found as the dominant eigenvector of
+    /// Bar-Itzhack's symmetric 4×4 matrix K(M). For a rotation matrix it equals
+    /// [`Quaternion::from_mat3`] (up to sign). Errors: non-finite entries, det ≤ 0.
+    ///
+    /// ```
+    /// use putar::{DMat3, DQuat};
+    /// let r = DQuat::from_rotation_x(0.5).to_mat3();
+    /// let noisy = r * 1.3; // scaled: not orthonormal
+    /// let q = DQuat::from_mat3_nearest(&noisy).unwrap();
+    /// assert!(q.rotation_eq(DQuat::from_rotation_x(0.5), 1e-12));
+    /// ```
+    pub fn from_mat3_nearest(m: &Matrix3<T>) -> Result<Self, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFinite { what: "matrix" });
+        }
+        let det = m.determinant();
+        if det <= T::ZERO {
+            return Err(Error::NotARotation {
+                determinant: det.to_f64(),
+                orthonormality_error: m.orthonormality_error().to_f64(),
+                tolerance: f64::INFINITY,
+            });
+        }
+        // Work in f64 whatever T is: K's eigen-gap can be small for nearly singular inputs.
+        let md = m.cast::<f64>();
+        let scale = md
+            .x_axis
+            .max_abs()
+            .max(md.y_axis.max_abs())
+            .max(md.z_axis.max_abs());
+        let a = |r: usize, c: usize| md.get(r, c) / scale;
+        let (m00, m01, m02) = (a(0, 0), a(0, 1), a(0, 2));
+        let (m10, m11, m12) = (a(1, 0), a(1, 1), a(1, 2));
+        let (m20, m21, m22) = (a(2, 0), a(2, 1), a(2, 2));
+        // K in the (x, y, z, w) order; its top eigenvector is the quaternion maximising tr(Rᵀ M).
+        let k = [
+            [m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12],
+            [m01 + m10, m11 - m00 - m22, m12 + m21, m02 - m20],
+            [m02 + m20, m12 + m21, m22 - m00 - m11, m10 - m01],
+            [m21 - m12, m02 - m20, m10 - m01, m00 + m11 + m22],
+        ];
+        let v = dominant_eigenvector(k);
+        Ok(Quaternion::from_array(v).normalize().cast::<T>())
+    }
+}
+
+impl<T: Real> Matrix3<T> {
+    /// The rotation matrix of a unit quaternion; same as [`Quaternion::to_mat3`].
+    ///
+    /// ```
+    /// use putar::{Mat3, Quat};
+    /// assert_eq!(Mat3::from_quat(Quat::IDENTITY), Mat3::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn from_quat(q: Quaternion<T>) -> Self {
+        q.to_mat3()
+    }
+}
+
+impl<T: Real> Matrix4<T> {
+    /// Rotation matrix of a unit quaternion, 4×4.
+    ///
+    /// ```
+    /// use putar::{Mat4, Quat};
+    /// assert_eq!(Mat4::from_quat(Quat::IDENTITY), Mat4::IDENTITY);
+    /// ```
+    #[inline]
+    pub fn from_quat(q: Quaternion<T>) -> Self {
+        q.to_mat4()
+    }
+
+    /// Rigid transform: rotate by q, then translate by t.
+    ///
+    /// ```
+    /// use putar::{Mat4, Quat, Vec3};
+    /// let m = Mat4::from_rotation_translation(Quat::from_rotation_z(core::f32::consts::FRAC_PI_2), Vec3::Z);
+    /// assert!(m.transform_point3(Vec3::X).abs_diff_eq(Vec3::new(0.0, 1.0, 1.0), 1e-6));
+    /// ```
+    #[inline]
+    pub fn from_rotation_translation(q: Quaternion<T>, t: Vector3<T>) -> Self {
+        Self::from_mat3_translation(q.to_mat3(), t)
+    }
+}

@@ -1,0 +1,314 @@
+//! The sealed scalar trait behind every putar type: implemented for `f32` and `f64` only.
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A floating-point scalar putar computes with: `f32` or `f64`.
+///
+/// The trait is sealed so the library can rely on IEEE-754 behaviour and add methods freely.
+/// Math functions come from `std` by default, or from `libm` in `no_std` builds.
+///
+/// ```
+/// use putar::Real;
+/// fn half<T: Real>(x: T) -> T { x * T::HALF }
+/// assert_eq!(half(3.0f32), 1.5);
+/// ```
+pub trait Real:
+    sealed::Sealed
+    + Copy
+    + Clone
+    + Default
+    + PartialEq
+    + PartialOrd
+    + Debug
+    + Display
+    + Send
+    + Sync
+    + 'static
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// 2.
+    const TWO: Self;
+    /// −1.
+    const NEG_ONE: Self;
+    /// 0.5.
+    const HALF: Self;
+    /// π.
+    const PI: Self;
+    /// π/2.
+    const FRAC_PI_2: Self;
+    /// Machine epsilon.
+    const EPSILON: Self;
+    /// Positive infinity.
+    const INFINITY: Self;
+    /// Not a number.
+    const NAN: Self;
+    /// Default tolerance of `is_normalized` on |q|² − 1 (2e-4 for f32, 1e-10 for f64).
+    const NORM_TOLERANCE: Self;
+    /// Squared norms below this are rescaled before normalizing (1e-30 for f32, 1e-290 for f64).
+    const TINY_SQUARED: Self;
+    /// Squared norms above this are rescaled before normalizing (1e30 for f32, 1e290 for f64).
+    const HUGE_SQUARED: Self;
+    /// Below this angle, sin(θ)/θ and friends use their Taylor series.
+    const SERIES_THRESHOLD: Self;
+    /// Default orthonormality tolerance of `try_from_mat3`: max |MᵀM − I| (1e-3 for f32, 1e-6 for f64).
+    const ORTHO_TOLERANCE: Self;
+
+    /// Converts from `f64` (rounding for `f32`).
+    fn from_f64(v: f64) -> Self;
+    /// Converts to `f64` (exact).
+    fn to_f64(self) -> f64;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Sine.
+    fn sin(self) -> Self;
+    /// Cosine.
+    fn cos(self) -> Self;
+    /// Sine and cosine.
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
+    /// Tangent.
+    fn tan(self) -> Self;
+    /// Arc cosine (NaN outside [−1, 1]).
+    fn acos(self) -> Self;
+    /// Arc sine (NaN outside [−1, 1]).
+    fn asin(self) -> Self;
+    /// Arc tangent.
+    fn atan(self) -> Self;
+    /// Four-quadrant arc tangent of `self / x`.
+    fn atan2(self, x: Self) -> Self;
+    /// e^self.
+    fn exp(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// self^n.
+    fn powf(self, n: Self) -> Self;
+    /// Magnitude of `self` with the sign of `sign`.
+    fn copysign(self, sign: Self) -> Self;
+    /// Largest integer not greater than self.
+    fn floor(self) -> Self;
+    /// Nearest integer, half away from zero.
+    fn round(self) -> Self;
+    /// sqrt(self² + other²) without undue overflow or underflow.
+    fn hypot(self, other: Self) -> Self;
+    /// True unless NaN or infinite.
+    fn is_finite(self) -> bool;
+    /// True for NaN.
+    fn is_nan(self) -> bool;
+    /// True when the sign bit is clear (also for +0 and +NaN).
+    fn is_sign_positive(self) -> bool;
+    /// Larger of the two (NaN-ignoring, as IEEE maxNum).
+    fn max(self, other: Self) -> Self;
+    /// Smaller of the two (NaN-ignoring, as IEEE minNum).
+    fn min(self, other: Self) -> Self;
+    /// Clamps into [lo, hi].
+    fn clamp(self, lo: Self, hi: Self) -> Self {
+        self.max(lo).min(hi)
+    }
+    /// Converts to `f32`.
+    fn to_f32(self) -> f32 {
+        self.to_f64() as f32
+    }
+}
+
+macro_rules! impl_real {
+    ($t:ident, $norm_tol:expr, $tiny:expr, $huge:expr, $series:expr, $ortho:expr) => {
+        #[cfg(any(feature = "std", not(feature = "libm")))]
+        macro_rules! call {
+            ($f:ident, $x:expr) => {
+                <$t>::$f($x)
+            };
+            ($f:ident, $x:expr, $y:expr) => {
+                <$t>::$f($x, $y)
+            };
+        }
+        #[cfg(all(not(feature = "std"), feature = "libm"))]
+        macro_rules! call {
+            ($f:ident, $x:expr) => {
+                libm_call!($t, $f, $x)
+            };
+            ($f:ident, $x:expr, $y:expr) => {
+                libm_call!($t, $f, $x, $y)
+            };
+        }
+
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const TWO: Self = 2.0;
+            const NEG_ONE: Self = -1.0;
+            const HALF: Self = 0.5;
+            const PI: Self = core::$t::consts::PI;
+            const FRAC_PI_2: Self = core::$t::consts::FRAC_PI_2;
+            const EPSILON: Self = <$t>::EPSILON;
+            const INFINITY: Self = <$t>::INFINITY;
+            const NAN: Self = <$t>::NAN;
+            const NORM_TOLERANCE: Self = $norm_tol;
+            const TINY_SQUARED: Self = $tiny;
+            const HUGE_SQUARED: Self = $huge;
+            const SERIES_THRESHOLD: Self = $series;
+            const ORTHO_TOLERANCE: Self = $ortho;
+
+            #[inline(always)]
+            fn from_f64(v: f64) -> Self {
+                v as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                call!(sqrt, self)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$t>::from_bits(self.to_bits() & !(1 << (<$t>::BITS_MINUS_ONE)))
+            }
+            #[inline(always)]
+            fn sin(self) -> Self {
+                call!(sin, self)
+            }
+            #[inline(always)]
+            fn cos(self) -> Self {
+                call!(cos, self)
+            }
+            #[inline(always)]
+            fn tan(self) -> Self {
+                call!(tan, self)
+            }
+            #[inline(always)]
+            fn acos(self) -> Self {
+                call!(acos, self)
+            }
+            #[inline(always)]
+            fn asin(self) -> Self {
+                call!(asin, self)
+            }
+            #[inline(always)]
+            fn atan(self) -> Self {
+                call!(atan, self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                call!(atan2, self, x)
+            }
+            #[inline(always)]
+            fn exp(self) -> Self {
+                call!(exp, self)
+            }
+            #[inline(always)]
+            fn ln(self) -> Self {
+                call!(ln, self)
+            }
+            #[inline(always)]
+            fn powf(self, n: Self) -> Self {
+                call!(powf, self, n)
+            }
+            #[inline(always)]
+            fn copysign(self, sign: Self) -> Self {
+                <$t>::copysign(self, sign)
+            }
+            #[inline(always)]
+            fn floor(self) -> Self {
+                call!(floor, self)
+            }
+            #[inline(always)]
+            fn round(self) -> Self {
+                call!(round, self)
+            }
+            #[inline(always)]
+            fn hypot(self, other: Self) -> Self {
+                call!(hypot, self, other)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            #[inline(always)]
+            fn is_nan(self) -> bool {
+                <$t>::is_nan(self)
+            }
+            #[inline(always)]
+            fn is_sign_positive(self) -> bool {
+                <$t>::is_sign_positive(self)
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                <$t>::max(self, other)
+            }
+            #[inline(always)]
+            fn min(self, other: Self) -> Self {
+                <$t>::min(self, other)
+            }
+        }
+    };
+}
+
+/// Number of bits below the sign bit, used by the branch-free `abs`.
+trait SignBit {
+    const BITS_MINUS_ONE: u32;
+}
+impl SignBit for f32 {
+    const BITS_MINUS_ONE: u32 = 31;
+}
+impl SignBit for f64 {
+    const BITS_MINUS_ONE: u32 = 63;
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+macro_rules! libm_call {
+    (f32, ln, $x:expr) => {
+        libm::logf($x)
+    };
+    (f64, ln, $x:expr) => {
+        libm::log($x)
+    };
+    (f32, powf, $x:expr, $y:expr) => {
+        libm::powf($x, $y)
+    };
+    (f64, powf, $x:expr, $y:expr) => {
+        libm::pow($x, $y)
+    };
+    (f32, $f:ident, $x:expr) => {
+        libm::Libm::<f32>::$f($x)
+    };
+    (f64, $f:ident, $x:expr) => {
+        libm::Libm::<f64>::$f($x)
+    };
+    (f32, $f:ident, $x:expr, $y:expr) => {
+        libm::Libm::<f32>::$f($x, $y)
+    };
+    (f64, $f:ident, $x:expr, $y:expr) => {
+        libm::Libm::<f64>::$f($x, $y)
+    };
+}
+
+#[cfg(all(not(feature = "std"), not(feature = "libm")))]
+compile_error!(
+    "putar needs either the `std` feature (default) or the `libm` feature for its math functions"
+);
+
+impl_real!(f32, 2e-4, 1e-30, 1e30, 1e-2, 1e-3);
+impl_real!(f64, 1e-10, 1e-290, 1e290, 1e-3, 1e-6);
