@@ -37,9 +37,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub fn try_from_axis_angle(axis: Vector3<T>, angle: T) -> Result<Self, Error> {
         if !angle.is_finite() {
-            return Err(Error::NonFinite {
-                what: "rotation angle",
-            });
+            return Err(Error::NonFinite { what: "rotation angle" });
         }
         let axis = axis.try_normalize_named("rotation axis")?;
         Ok(Self::from_axis_angle(axis, angle))

@@ -17,10 +17,7 @@ impl<T: Real> Quaternion<T> {
     /// assert!((swing * twist).abs_diff_eq(q, 1e-15));
     /// ```
     pub fn swing_twist(self, axis: Vector3<T>) -> (Self, Self) {
-        debug_assert!(
-            axis.is_normalized() || !axis.is_finite(),
-            "swing_twist: axis {axis:?} is not unit"
-        );
+        debug_assert!(axis.is_normalized() || !axis.is_finite(), "swing_twist: axis {axis:?} is not unit");
         let projected = axis * self.xyz().dot(axis);
         let twist = Self::from_scalar_vector(self.w, projected);
         let n2 = twist.length_squared();

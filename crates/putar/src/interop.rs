@@ -10,14 +10,7 @@ mod mint_impl {
     }
     impl<T: Real> From<Quaternion<T>> for mint::Quaternion<T> {
         fn from(q: Quaternion<T>) -> Self {
-            mint::Quaternion {
-                s: q.w,
-                v: mint::Vector3 {
-                    x: q.x,
-                    y: q.y,
-                    z: q.z,
-                },
-            }
+            mint::Quaternion { s: q.w, v: mint::Vector3 { x: q.x, y: q.y, z: q.z } }
         }
     }
     impl<T: Real> From<mint::Vector3<T>> for Vector3<T> {
@@ -27,11 +20,7 @@ mod mint_impl {
     }
     impl<T: Real> From<Vector3<T>> for mint::Vector3<T> {
         fn from(v: Vector3<T>) -> Self {
-            mint::Vector3 {
-                x: v.x,
-                y: v.y,
-                z: v.z,
-            }
+            mint::Vector3 { x: v.x, y: v.y, z: v.z }
         }
     }
     impl<T: Real> From<mint::ColumnMatrix3<T>> for Matrix3<T> {
@@ -41,11 +30,7 @@ mod mint_impl {
     }
     impl<T: Real> From<Matrix3<T>> for mint::ColumnMatrix3<T> {
         fn from(m: Matrix3<T>) -> Self {
-            mint::ColumnMatrix3 {
-                x: m.x_axis.into(),
-                y: m.y_axis.into(),
-                z: m.z_axis.into(),
-            }
+            mint::ColumnMatrix3 { x: m.x_axis.into(), y: m.y_axis.into(), z: m.z_axis.into() }
         }
     }
 }

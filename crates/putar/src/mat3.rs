@@ -32,17 +32,9 @@ impl<T: Real> Default for Matrix3<T> {
 
 impl<T: Real> Matrix3<T> {
     /// The identity matrix.
-    pub const IDENTITY: Self = Self {
-        x_axis: Vector3::X,
-        y_axis: Vector3::Y,
-        z_axis: Vector3::Z,
-    };
+    pub const IDENTITY: Self = Self { x_axis: Vector3::X, y_axis: Vector3::Y, z_axis: Vector3::Z };
     /// The zero matrix.
-    pub const ZERO: Self = Self {
-        x_axis: Vector3::ZERO,
-        y_axis: Vector3::ZERO,
-        z_axis: Vector3::ZERO,
-    };
+    pub const ZERO: Self = Self { x_axis: Vector3::ZERO, y_axis: Vector3::ZERO, z_axis: Vector3::ZERO };
 
     /// From three columns.
     ///
@@ -52,11 +44,7 @@ impl<T: Real> Matrix3<T> {
     /// ```
     #[inline(always)]
     pub const fn from_cols(x_axis: Vector3<T>, y_axis: Vector3<T>, z_axis: Vector3<T>) -> Self {
-        Self {
-            x_axis,
-            y_axis,
-            z_axis,
-        }
+        Self { x_axis, y_axis, z_axis }
     }
 
     /// From rows, as a matrix is written on paper: `rows[r][c]`.
@@ -211,10 +199,7 @@ impl<T: Real> Matrix3<T> {
         let c2 = self.x_axis.cross(self.y_axis);
         let det = self.x_axis.dot(c0);
         if det == T::ZERO || !det.is_finite() {
-            return Err(Error::ZeroLength {
-                what: "matrix determinant",
-                length: det.to_f64(),
-            });
+            return Err(Error::ZeroLength { what: "matrix determinant", length: det.to_f64() });
         }
         let inv = T::ONE / det;
         Ok(Self::from_cols(c0 * inv, c1 * inv, c2 * inv).transpose())
@@ -305,22 +290,14 @@ impl<T: Real> Add for Matrix3<T> {
     type Output = Self;
     #[inline]
     fn add(self, b: Self) -> Self {
-        Self::from_cols(
-            self.x_axis + b.x_axis,
-            self.y_axis + b.y_axis,
-            self.z_axis + b.z_axis,
-        )
+        Self::from_cols(self.x_axis + b.x_axis, self.y_axis + b.y_axis, self.z_axis + b.z_axis)
     }
 }
 impl<T: Real> Sub for Matrix3<T> {
     type Output = Self;
     #[inline]
     fn sub(self, b: Self) -> Self {
-        Self::from_cols(
-            self.x_axis - b.x_axis,
-            self.y_axis - b.y_axis,
-            self.z_axis - b.z_axis,
-        )
+        Self::from_cols(self.x_axis - b.x_axis, self.y_axis - b.y_axis, self.z_axis - b.z_axis)
     }
 }
 

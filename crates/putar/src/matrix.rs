@@ -71,39 +71,19 @@ impl<T: Real> Quaternion<T> {
         if trace >= m00 && trace >= m11 && trace >= m22 {
             let r = (T::ONE + trace).sqrt();
             let s = T::HALF / r;
-            Self::from_xyzw(
-                (m21 - m12) * s,
-                (m02 - m20) * s,
-                (m10 - m01) * s,
-                r * T::HALF,
-            )
+            Self::from_xyzw((m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s, r * T::HALF)
         } else if m00 >= m11 && m00 >= m22 {
             let r = (T::ONE + m00 - m11 - m22).sqrt();
             let s = T::HALF / r;
-            Self::from_xyzw(
-                r * T::HALF,
-                (m01 + m10) * s,
-                (m02 + m20) * s,
-                (m21 - m12) * s,
-            )
+            Self::from_xyzw(r * T::HALF, (m01 + m10) * s, (m02 + m20) * s, (m21 - m12) * s)
         } else if m11 >= m22 {
             let r = (T::ONE - m00 + m11 - m22).sqrt();
             let s = T::HALF / r;
-            Self::from_xyzw(
-                (m01 + m10) * s,
-                r * T::HALF,
-                (m12 + m21) * s,
-                (m02 - m20) * s,
-            )
+            Self::from_xyzw((m01 + m10) * s, r * T::HALF, (m12 + m21) * s, (m02 - m20) * s)
         } else {
             let r = (T::ONE - m00 - m11 + m22).sqrt();
             let s = T::HALF / r;
-            Self::from_xyzw(
-                (m02 + m20) * s,
-                (m12 + m21) * s,
-                r * T::HALF,
-                (m10 - m01) * s,
-            )
+            Self::from_xyzw((m02 + m20) * s, (m12 + m21) * s, r * T::HALF, (m10 - m01) * s)
         }
     }
 
@@ -142,9 +122,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub fn try_from_mat3_with_tolerance(m: &Matrix3<T>, tolerance: T) -> Result<Self, Error> {
         if !m.is_finite() {
-            return Err(Error::NonFinite {
-                what: "rotation matrix",
-            });
+            return Err(Error::NonFinite { what: "rotation matrix" });
         }
         let det = m.determinant();
         let dev = m.orthonormality_error();
@@ -184,11 +162,7 @@ impl<T: Real> Quaternion<T> {
         }
         // Work in f64 whatever T is: K's eigen-gap can be small for nearly singular inputs.
         let md = m.cast::<f64>();
-        let scale = md
-            .x_axis
-            .max_abs()
-            .max(md.y_axis.max_abs())
-            .max(md.z_axis.max_abs());
+        let scale = md.x_axis.max_abs().max(md.y_axis.max_abs()).max(md.z_axis.max_abs());
         let a = |r: usize, c: usize| md.get(r, c) / scale;
         let (m00, m01, m02) = (a(0, 0), a(0, 1), a(0, 2));
         let (m10, m11, m12) = (a(1, 0), a(1, 1), a(1, 2));

@@ -39,26 +39,11 @@ impl<T: Real> Default for Quaternion<T> {
 
 impl<T: Real> Quaternion<T> {
     /// The identity rotation `1 + 0i + 0j + 0k` (Unity's `Quaternion.identity`).
-    pub const IDENTITY: Self = Self {
-        x: T::ZERO,
-        y: T::ZERO,
-        z: T::ZERO,
-        w: T::ONE,
-    };
+    pub const IDENTITY: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO, w: T::ONE };
     /// The zero quaternion (not a rotation).
-    pub const ZERO: Self = Self {
-        x: T::ZERO,
-        y: T::ZERO,
-        z: T::ZERO,
-        w: T::ZERO,
-    };
+    pub const ZERO: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO, w: T::ZERO };
     /// All components NaN.
-    pub const NAN: Self = Self {
-        x: T::NAN,
-        y: T::NAN,
-        z: T::NAN,
-        w: T::NAN,
-    };
+    pub const NAN: Self = Self { x: T::NAN, y: T::NAN, z: T::NAN, w: T::NAN };
 
     /// From components in memory order x, y, z, w (w is the scalar part).
     ///
@@ -89,12 +74,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline(always)]
     pub const fn from_array(a: [T; 4]) -> Self {
-        Self {
-            x: a[0],
-            y: a[1],
-            z: a[2],
-            w: a[3],
-        }
+        Self { x: a[0], y: a[1], z: a[2], w: a[3] }
     }
 
     /// To `[x, y, z, w]`.
@@ -127,12 +107,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline(always)]
     pub const fn pure(v: Vector3<T>) -> Self {
-        Self {
-            x: v.x,
-            y: v.y,
-            z: v.z,
-            w: T::ZERO,
-        }
+        Self { x: v.x, y: v.y, z: v.z, w: T::ZERO }
     }
 
     /// From the scalar part s and vector part v: `q = s + v` (the paper's z = s + v).
@@ -144,12 +119,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline(always)]
     pub const fn from_scalar_vector(s: T, v: Vector3<T>) -> Self {
-        Self {
-            x: v.x,
-            y: v.y,
-            z: v.z,
-            w: s,
-        }
+        Self { x: v.x, y: v.y, z: v.z, w: s }
     }
 
     /// The vector part `(x, y, z)`.
@@ -159,11 +129,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline(always)]
     pub const fn xyz(self) -> Vector3<T> {
-        Vector3 {
-            x: self.x,
-            y: self.y,
-            z: self.z,
-        }
+        Vector3 { x: self.x, y: self.y, z: self.z }
     }
 
     /// Four-dimensional dot product `a·b = ax bx + ay by + az bz + aw bw`; for unit quaternions
@@ -220,10 +186,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn max_abs(self) -> T {
-        self.x
-            .abs()
-            .max(self.y.abs())
-            .max(self.z.abs().max(self.w.abs()))
+        self.x.abs().max(self.y.abs()).max(self.z.abs().max(self.w.abs()))
     }
 
     /// Unit quaternion (*unit quaternion*) q / ‖q‖.
@@ -272,10 +235,7 @@ impl<T: Real> Quaternion<T> {
             return Err(Error::NonFinite { what: "quaternion" });
         }
         if self.max_abs() == T::ZERO {
-            return Err(Error::ZeroLength {
-                what: "quaternion",
-                length: 0.0,
-            });
+            return Err(Error::ZeroLength { what: "quaternion", length: 0.0 });
         }
         Ok(self.normalize())
     }
@@ -332,12 +292,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline(always)]
     pub fn conjugate(self) -> Self {
-        Self {
-            x: -self.x,
-            y: -self.y,
-            z: -self.z,
-            w: self.w,
-        }
+        Self { x: -self.x, y: -self.y, z: -self.z, w: self.w }
     }
 
     /// Inverse (*invers*) q⁻¹ = q̄ / ‖q‖² for any non-zero q, so q q⁻¹ = 1.
@@ -384,10 +339,7 @@ impl<T: Real> Quaternion<T> {
             return Err(Error::NonFinite { what: "quaternion" });
         }
         if self.max_abs() == T::ZERO {
-            return Err(Error::ZeroLength {
-                what: "quaternion",
-                length: 0.0,
-            });
+            return Err(Error::ZeroLength { what: "quaternion", length: 0.0 });
         }
         Ok(self.inverse())
     }
@@ -468,10 +420,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline(always)]
     pub fn rotate(self, v: Vector3<T>) -> Vector3<T> {
-        debug_assert!(
-            self.is_normalized() || !self.is_finite(),
-            "rotate: quaternion {self:?} is not unit"
-        );
+        debug_assert!(self.is_normalized() || !self.is_finite(), "rotate: quaternion {self:?} is not unit");
         let u = self.xyz();
         let t = u.cross(v) * T::TWO;
         v + t * self.w + u.cross(t)
@@ -513,11 +462,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn axis_x(self) -> Vector3<T> {
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);
-        Vector3::new(
-            T::ONE - T::TWO * (y * y + z * z),
-            T::TWO * (x * y + w * z),
-            T::TWO * (x * z - w * y),
-        )
+        Vector3::new(T::ONE - T::TWO * (y * y + z * z), T::TWO * (x * y + w * z), T::TWO * (x * z - w * y))
     }
 
     /// Image of +Y under the rotation (Unreal's `GetAxisY`).
@@ -530,11 +475,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn axis_y(self) -> Vector3<T> {
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);
-        Vector3::new(
-            T::TWO * (x * y - w * z),
-            T::ONE - T::TWO * (x * x + z * z),
-            T::TWO * (y * z + w * x),
-        )
+        Vector3::new(T::TWO * (x * y - w * z), T::ONE - T::TWO * (x * x + z * z), T::TWO * (y * z + w * x))
     }
 
     /// Image of +Z under the rotation (Unreal's `GetAxisZ`; Unity's forward).
@@ -547,11 +488,7 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn axis_z(self) -> Vector3<T> {
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);
-        Vector3::new(
-            T::TWO * (x * z + w * y),
-            T::TWO * (y * z - w * x),
-            T::ONE - T::TWO * (x * x + y * y),
-        )
+        Vector3::new(T::TWO * (x * z + w * y), T::TWO * (y * z - w * x), T::ONE - T::TWO * (x * x + y * y))
     }
 
     /// Componentwise |a − b| ≤ eps (q and −q are *not* equal here; see

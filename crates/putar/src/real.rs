@@ -306,9 +306,7 @@ macro_rules! libm_call {
 }
 
 #[cfg(all(not(feature = "std"), not(feature = "libm")))]
-compile_error!(
-    "putar needs either the `std` feature (default) or the `libm` feature for its math functions"
-);
+compile_error!("putar needs either the `std` feature (default) or the `libm` feature for its math functions");
 
 impl_real!(f32, 2e-4, 1e-30, 1e30, 1e-2, 1e-3);
 impl_real!(f64, 1e-10, 1e-290, 1e290, 1e-3, 1e-6);

@@ -70,10 +70,5 @@ pub(crate) fn dominant_eigenvector(a: [[f64; 4]; 4]) -> [f64; 4] {
             best = i;
         }
     }
-    [
-        vectors[0][best],
-        vectors[1][best],
-        vectors[2][best],
-        vectors[3][best],
-    ]
+    [vectors[0][best], vectors[1][best], vectors[2][best], vectors[3][best]]
 }

@@ -2,9 +2,7 @@
 
 use crate::{Error, Real};
 use core::fmt;
-use core::ops::{
-    Add, AddAssign, Div, DivAssign, Index, IndexMut, Mul, MulAssign, Neg, Sub, SubAssign,
-};
+use core::ops::{Add, AddAssign, Div, DivAssign, Index, IndexMut, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A 3-D vector `(x, y, z)`. Use the aliases [`Vec3`](crate::Vec3) (f32) and [`DVec3`](crate::DVec3) (f64).
 ///
@@ -27,53 +25,21 @@ pub struct Vector3<T> {
 
 impl<T: Real> Vector3<T> {
     /// (0, 0, 0).
-    pub const ZERO: Self = Self {
-        x: T::ZERO,
-        y: T::ZERO,
-        z: T::ZERO,
-    };
+    pub const ZERO: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO };
     /// (1, 1, 1).
-    pub const ONE: Self = Self {
-        x: T::ONE,
-        y: T::ONE,
-        z: T::ONE,
-    };
+    pub const ONE: Self = Self { x: T::ONE, y: T::ONE, z: T::ONE };
     /// +X, (1, 0, 0).
-    pub const X: Self = Self {
-        x: T::ONE,
-        y: T::ZERO,
-        z: T::ZERO,
-    };
+    pub const X: Self = Self { x: T::ONE, y: T::ZERO, z: T::ZERO };
     /// +Y, (0, 1, 0).
-    pub const Y: Self = Self {
-        x: T::ZERO,
-        y: T::ONE,
-        z: T::ZERO,
-    };
+    pub const Y: Self = Self { x: T::ZERO, y: T::ONE, z: T::ZERO };
     /// +Z, (0, 0, 1).
-    pub const Z: Self = Self {
-        x: T::ZERO,
-        y: T::ZERO,
-        z: T::ONE,
-    };
+    pub const Z: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ONE };
     /// −X.
-    pub const NEG_X: Self = Self {
-        x: T::NEG_ONE,
-        y: T::ZERO,
-        z: T::ZERO,
-    };
+    pub const NEG_X: Self = Self { x: T::NEG_ONE, y: T::ZERO, z: T::ZERO };
     /// −Y.
-    pub const NEG_Y: Self = Self {
-        x: T::ZERO,
-        y: T::NEG_ONE,
-        z: T::ZERO,
-    };
+    pub const NEG_Y: Self = Self { x: T::ZERO, y: T::NEG_ONE, z: T::ZERO };
     /// −Z.
-    pub const NEG_Z: Self = Self {
-        x: T::ZERO,
-        y: T::ZERO,
-        z: T::NEG_ONE,
-    };
+    pub const NEG_Z: Self = Self { x: T::ZERO, y: T::ZERO, z: T::NEG_ONE };
 
     /// Builds a vector from its components.
     ///
@@ -103,11 +69,7 @@ impl<T: Real> Vector3<T> {
     /// ```
     #[inline(always)]
     pub const fn from_array(a: [T; 3]) -> Self {
-        Self {
-            x: a[0],
-            y: a[1],
-            z: a[2],
-        }
+        Self { x: a[0], y: a[1], z: a[2] }
     }
 
     /// To `[x, y, z]`.
@@ -279,9 +241,7 @@ impl<T: Real> Vector3<T> {
     /// ```
     #[inline]
     pub fn abs_diff_eq(self, rhs: Self, eps: T) -> bool {
-        (self.x - rhs.x).abs() <= eps
-            && (self.y - rhs.y).abs() <= eps
-            && (self.z - rhs.z).abs() <= eps
+        (self.x - rhs.x).abs() <= eps && (self.y - rhs.y).abs() <= eps && (self.z - rhs.z).abs() <= eps
     }
 
     /// Angle between two non-zero vectors in [0, π], accurate also for nearly parallel and
@@ -354,11 +314,7 @@ impl<T: Real> Vector3<T> {
     /// ```
     #[inline]
     pub fn cast<U: Real>(self) -> Vector3<U> {
-        Vector3::new(
-            U::from_f64(self.x.to_f64()),
-            U::from_f64(self.y.to_f64()),
-            U::from_f64(self.z.to_f64()),
-        )
+        Vector3::new(U::from_f64(self.x.to_f64()), U::from_f64(self.y.to_f64()), U::from_f64(self.z.to_f64()))
     }
 }
 

@@ -1,0 +1,1 @@
+//! Benchmarks and accuracy reports of putar against peer libraries (being built: see issue 5).

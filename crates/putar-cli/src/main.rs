@@ -1,0 +1,2 @@
+//! The `putar` command line (being built: see issue 3).
+fn main() {}
