@@ -19,13 +19,13 @@ include $(sort $(wildcard mk/*.mk))
 deps: $(DEPS_TARGETS)
 
 ## The main job: the third-person camera demo (or the paper tour until the web demo exists).
-demo: $(DEMO_TARGET)
+demo: deps $(DEMO_TARGET)
 
 demo-tour:
 	$(CARGO) run --release -p putar --example tour
 
 ## Every test: Rust, Python, browser.
-test: $(TEST_TARGETS)
+test: deps $(TEST_TARGETS)
 
 test-rust:
 	$(CARGO) test --workspace --all-features
