@@ -37,6 +37,7 @@ mod axis_angle;
 mod construct;
 mod decompose;
 mod error;
+mod euler;
 mod interop;
 mod interp;
 mod mat3;
@@ -47,6 +48,7 @@ mod sym4;
 mod vec3;
 
 pub use error::Error;
+pub use euler::{Axis, EulerSeq};
 pub use mat3::{Matrix3, Matrix4};
 pub use quat::Quaternion;
 pub use real::Real;

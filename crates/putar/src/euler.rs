@@ -1,0 +1,435 @@
+//! Euler angles in all 24 conventions: the 12 axis sequences (6 Tait–Bryan such as XYZ, 6
+//! proper such as ZXZ), each intrinsic (rotating axes) or extrinsic (fixed axes).
+//!
+//! Naming follows scipy: `"XYZ"` (upper case) is intrinsic — rotate about X, then about the new
+//! Y, then about the newer Z, so q = q_x(a) q_y(b) q_z(c); `"xyz"` (lower case) is extrinsic —
+//! rotate about the fixed x first, then the fixed y, then the fixed z, so q = q_z(c) q_y(b) q_x(a).
+//! Angles are in radians and always listed in the order of the sequence's letters.
+//!
+//! Quaternion → angles works straight from the quaternion with the method of Bernardes &
+//! Viollet (2022, "Quaternion to Euler angles conversion: a direct, general and
+//! computationally efficient method"), the one scipy uses: a Tait–Bryan sequence i-j-k is
+//! turned into the proper sequence i-j-i by a constant 90° right factor about j, and the proper
+//! angles are read off with three `atan2`s, no `asin`/`acos` and no matrix.
+
+use crate::{Error, Quaternion, Real};
+use alloc::format;
+use core::fmt;
+use core::str::FromStr;
+
+/// A coordinate axis of an Euler sequence.
+///
+/// ```
+/// use putar::{Axis, EulerSeq};
+/// assert_eq!(EulerSeq::ZXY.axes(), [Axis::Z, Axis::X, Axis::Y]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// The x axis.
+    X,
+    /// The y axis.
+    Y,
+    /// The z axis.
+    Z,
+}
+
+impl Axis {
+    /// 0 for X, 1 for Y, 2 for Z.
+    ///
+    /// ```
+    /// assert_eq!(putar::Axis::Z.index(), 2);
+    /// ```
+    #[inline]
+    pub const fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+
+    /// The axis with index 0, 1 or 2 (`None` otherwise).
+    ///
+    /// ```
+    /// assert_eq!(putar::Axis::from_index(1), Some(putar::Axis::Y));
+    /// assert_eq!(putar::Axis::from_index(3), None);
+    /// ```
+    #[inline]
+    pub const fn from_index(i: usize) -> Option<Self> {
+        match i {
+            0 => Some(Axis::X),
+            1 => Some(Axis::Y),
+            2 => Some(Axis::Z),
+            _ => None,
+        }
+    }
+
+    const fn letter(self, upper: bool) -> char {
+        match (self, upper) {
+            (Axis::X, true) => 'X',
+            (Axis::Y, true) => 'Y',
+            (Axis::Z, true) => 'Z',
+            (Axis::X, false) => 'x',
+            (Axis::Y, false) => 'y',
+            (Axis::Z, false) => 'z',
+        }
+    }
+}
+
+/// One of the 24 Euler-angle conventions: three axes (no axis repeated in adjacent positions)
+/// and whether they rotate with the body (intrinsic) or stay fixed (extrinsic).
+///
+/// Parse scipy-style strings with [`str::parse`]: `"XYZ"` is intrinsic, `"xyz"` extrinsic.
+/// Intrinsic `ABC` with angles (a, b, c) is the same rotation as extrinsic `cba` with angles
+/// (c, b, a) (see [`EulerSeq::reversed`]).
+///
+/// ```
+/// use putar::{DQuat, EulerSeq};
+/// let seq: EulerSeq = "ZXY".parse().unwrap();
+/// assert_eq!(seq, EulerSeq::ZXY);
+/// assert!(seq.is_intrinsic() && !seq.is_proper());
+/// let q = DQuat::from_euler(seq, [0.1, 0.2, 0.3]);
+/// let (angles, gimbal_lock) = q.to_euler(seq);
+/// assert!(!gimbal_lock && (angles[2] - 0.3).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EulerSeq {
+    axes: [Axis; 3],
+    intrinsic: bool,
+}
+
+macro_rules! seq_consts {
+    ($($name:ident = $a:ident $b:ident $c:ident, $intr:expr, $doc:expr;)*) => {
+        impl EulerSeq {
+            $(
+                #[doc = $doc]
+                pub const $name: EulerSeq = EulerSeq { axes: [Axis::$a, Axis::$b, Axis::$c], intrinsic: $intr };
+            )*
+            /// All 24 conventions: the 12 intrinsic ones, then the 12 extrinsic ones.
+            ///
+            /// ```
+            /// assert_eq!(putar::EulerSeq::ALL.len(), 24);
+            /// ```
+            pub const ALL: [EulerSeq; 24] = [$(EulerSeq::$name),*];
+        }
+    };
+}
+
+seq_consts! {
+    XYZ = X Y Z, true, "Intrinsic X-Y-Z (scipy `\"XYZ\"`, three.js's default order): q = q_x q_y q_z.";
+    XZY = X Z Y, true, "Intrinsic X-Z-Y (scipy `\"XZY\"`).";
+    YXZ = Y X Z, true, "Intrinsic Y-X-Z (scipy `\"YXZ\"`; Unity's and Godot's order).";
+    YZX = Y Z X, true, "Intrinsic Y-Z-X (scipy `\"YZX\"`).";
+    ZXY = Z X Y, true, "Intrinsic Z-X-Y (scipy `\"ZXY\"`).";
+    ZYX = Z Y X, true, "Intrinsic Z-Y-X (scipy `\"ZYX\"`; yaw, pitch, roll for Z-up frames).";
+    XYX = X Y X, true, "Intrinsic proper X-Y-X (scipy `\"XYX\"`).";
+    XZX = X Z X, true, "Intrinsic proper X-Z-X (scipy `\"XZX\"`).";
+    YXY = Y X Y, true, "Intrinsic proper Y-X-Y (scipy `\"YXY\"`).";
+    YZY = Y Z Y, true, "Intrinsic proper Y-Z-Y (scipy `\"YZY\"`).";
+    ZXZ = Z X Z, true, "Intrinsic proper Z-X-Z (scipy `\"ZXZ\"`).";
+    ZYZ = Z Y Z, true, "Intrinsic proper Z-Y-Z (scipy `\"ZYZ\"`).";
+    XYZ_EXTRINSIC = X Y Z, false, "Extrinsic x-y-z (scipy `\"xyz\"`, Blender's `XYZ` mode): q = q_z q_y q_x.";
+    XZY_EXTRINSIC = X Z Y, false, "Extrinsic x-z-y (scipy `\"xzy\"`).";
+    YXZ_EXTRINSIC = Y X Z, false, "Extrinsic y-x-z (scipy `\"yxz\"`).";
+    YZX_EXTRINSIC = Y Z X, false, "Extrinsic y-z-x (scipy `\"yzx\"`).";
+    ZXY_EXTRINSIC = Z X Y, false, "Extrinsic z-x-y (scipy `\"zxy\"`; Unity's `Euler` applies z, then x, then y).";
+    ZYX_EXTRINSIC = Z Y X, false, "Extrinsic z-y-x (scipy `\"zyx\"`).";
+    XYX_EXTRINSIC = X Y X, false, "Extrinsic proper x-y-x (scipy `\"xyx\"`).";
+    XZX_EXTRINSIC = X Z X, false, "Extrinsic proper x-z-x (scipy `\"xzx\"`).";
+    YXY_EXTRINSIC = Y X Y, false, "Extrinsic proper y-x-y (scipy `\"yxy\"`).";
+    YZY_EXTRINSIC = Y Z Y, false, "Extrinsic proper y-z-y (scipy `\"yzy\"`).";
+    ZXZ_EXTRINSIC = Z X Z, false, "Extrinsic proper z-x-z (scipy `\"zxz\"`).";
+    ZYZ_EXTRINSIC = Z Y Z, false, "Extrinsic proper z-y-z (scipy `\"zyz\"`).";
+}
+
+impl EulerSeq {
+    /// Builds a sequence, rejecting an axis repeated in adjacent positions.
+    ///
+    /// ```
+    /// use putar::{Axis, EulerSeq};
+    /// assert_eq!(EulerSeq::try_new([Axis::Z, Axis::X, Axis::Z], false).unwrap(), EulerSeq::ZXZ_EXTRINSIC);
+    /// assert!(EulerSeq::try_new([Axis::X, Axis::X, Axis::Y], true).is_err());
+    /// ```
+    pub fn try_new(axes: [Axis; 3], intrinsic: bool) -> Result<Self, Error> {
+        let seq = EulerSeq { axes, intrinsic };
+        for p in 0..2 {
+            if axes[p] == axes[p + 1] {
+                return Err(Error::Parse {
+                    what: "Euler sequence",
+                    reason: format!(
+                        "\"{seq}\" repeats axis {} in adjacent positions {} and {}; consecutive rotations must be about different axes",
+                        axes[p].letter(true),
+                        p + 1,
+                        p + 2
+                    ),
+                });
+            }
+        }
+        Ok(seq)
+    }
+
+    /// The three axes in the order of the angles.
+    ///
+    /// ```
+    /// use putar::{Axis, EulerSeq};
+    /// assert_eq!(EulerSeq::XYZ_EXTRINSIC.axes(), [Axis::X, Axis::Y, Axis::Z]);
+    /// ```
+    #[inline]
+    pub const fn axes(self) -> [Axis; 3] {
+        self.axes
+    }
+
+    /// True for intrinsic (rotating-axes, upper-case) sequences.
+    ///
+    /// ```
+    /// assert!(putar::EulerSeq::XYZ.is_intrinsic());
+    /// ```
+    #[inline]
+    pub const fn is_intrinsic(self) -> bool {
+        self.intrinsic
+    }
+
+    /// True for extrinsic (fixed-axes, lower-case) sequences.
+    ///
+    /// ```
+    /// assert!(putar::EulerSeq::XYZ_EXTRINSIC.is_extrinsic());
+    /// ```
+    #[inline]
+    pub const fn is_extrinsic(self) -> bool {
+        !self.intrinsic
+    }
+
+    /// True for proper Euler sequences (first axis = third axis, like ZXZ); false for
+    /// Tait–Bryan sequences (three different axes, like XYZ).
+    ///
+    /// ```
+    /// assert!(putar::EulerSeq::ZXZ.is_proper());
+    /// assert!(!putar::EulerSeq::ZXY.is_proper());
+    /// ```
+    #[inline]
+    pub fn is_proper(self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+
+    /// The equivalent sequence of the other kind: intrinsic `ABC` with angles (a, b, c) is
+    /// extrinsic `cba` with angles (c, b, a), and vice versa.
+    ///
+    /// ```
+    /// use putar::{DQuat, EulerSeq};
+    /// assert_eq!(EulerSeq::YXZ.reversed(), EulerSeq::ZXY_EXTRINSIC);
+    /// let a = DQuat::from_euler(EulerSeq::YXZ, [0.1, 0.2, 0.3]);
+    /// let b = DQuat::from_euler(EulerSeq::ZXY_EXTRINSIC, [0.3, 0.2, 0.1]);
+    /// assert!(a.abs_diff_eq(b, 1e-15));
+    /// ```
+    #[inline]
+    pub const fn reversed(self) -> Self {
+        EulerSeq { axes: [self.axes[2], self.axes[1], self.axes[0]], intrinsic: !self.intrinsic }
+    }
+
+    /// The rotation threshold (radians) below which the middle angle counts as gimbal lock:
+    /// 1e-7 for f64 (scipy's value) and 1e-6 for f32.
+    ///
+    /// ```
+    /// assert_eq!(putar::EulerSeq::gimbal_threshold::<f64>(), 1e-7);
+    /// ```
+    #[inline]
+    pub fn gimbal_threshold<T: Real>() -> T {
+        if core::mem::size_of::<T>() == 4 {
+            T::from_f64(1e-6)
+        } else {
+            T::from_f64(1e-7)
+        }
+    }
+}
+
+impl fmt::Display for EulerSeq {
+    /// The scipy-style string: upper case for intrinsic, lower case for extrinsic.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for a in self.axes {
+            write!(f, "{}", a.letter(self.intrinsic))?;
+        }
+        Ok(())
+    }
+}
+
+impl FromStr for EulerSeq {
+    type Err = Error;
+
+    /// Parses `"XYZ"`-style (intrinsic) and `"xyz"`-style (extrinsic) strings.
+    ///
+    /// ```
+    /// use putar::EulerSeq;
+    /// assert_eq!("zxz".parse::<EulerSeq>().unwrap(), EulerSeq::ZXZ_EXTRINSIC);
+    /// let err = "XyZ".parse::<EulerSeq>().unwrap_err();
+    /// assert!(err.to_string().contains("mixes"));
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Error> {
+        let err = |reason: alloc::string::String| Error::Parse { what: "Euler sequence", reason };
+        let n = s.chars().count();
+        if n != 3 {
+            return Err(err(format!(
+                "\"{s}\" has {n} characters; expected exactly 3 axis letters such as \"XYZ\" (intrinsic) or \"xyz\" (extrinsic)"
+            )));
+        }
+        let mut axes = [Axis::X; 3];
+        let (mut upper, mut lower) = (false, false);
+        for (slot, c) in axes.iter_mut().zip(s.chars()) {
+            *slot =
+                match c {
+                    'x' | 'X' => Axis::X,
+                    'y' | 'Y' => Axis::Y,
+                    'z' | 'Z' => Axis::Z,
+                    other => return Err(err(format!(
+                        "\"{s}\" contains '{other}'; only the axis letters x, y, z (or X, Y, Z) are allowed"
+                    ))),
+                };
+            if c.is_ascii_uppercase() {
+                upper = true;
+            } else {
+                lower = true;
+            }
+        }
+        if upper && lower {
+            return Err(err(format!(
+                "\"{s}\" mixes upper case (intrinsic) and lower case (extrinsic) letters; use all upper or all lower case"
+            )));
+        }
+        EulerSeq::try_new(axes, upper)
+    }
+}
+
+/// Levi-Civita symbol of three distinct axis indices: +1 for cyclic (x→y→z) order, −1 otherwise.
+#[inline(always)]
+fn parity(i: usize, j: usize) -> bool {
+    // (i, j) = (0,1), (1,2), (2,0) are the cyclic pairs.
+    j == if i == 2 { 0 } else { i + 1 }
+}
+
+#[inline(always)]
+fn wrap_pi<T: Real>(a: T) -> T {
+    if a > T::PI {
+        a - T::TWO * T::PI
+    } else if a < -T::PI {
+        a + T::TWO * T::PI
+    } else {
+        a
+    }
+}
+
+impl<T: Real> Quaternion<T> {
+    /// The rotation given by Euler angles (radians) in the convention `seq`; `angles` are in
+    /// the order of the sequence's letters. Intrinsic `"XYZ"` gives q_x(a) q_y(b) q_z(c);
+    /// extrinsic `"xyz"` gives q_z(c) q_y(b) q_x(a). The result is unit for finite input.
+    ///
+    /// ```
+    /// use putar::{DQuat, EulerSeq};
+    /// let q = DQuat::from_euler(EulerSeq::XYZ, [0.3, -0.2, 1.1]);
+    /// let expected = DQuat::from_rotation_x(0.3) * DQuat::from_rotation_y(-0.2) * DQuat::from_rotation_z(1.1);
+    /// assert!(q.abs_diff_eq(expected, 1e-15));
+    /// ```
+    #[inline]
+    pub fn from_euler(seq: EulerSeq, angles: [T; 3]) -> Self {
+        // Factors left to right: intrinsic a b c; extrinsic c b a.
+        let (f0, f1, f2) = if seq.intrinsic {
+            ((seq.axes[0], angles[0]), (seq.axes[1], angles[1]), (seq.axes[2], angles[2]))
+        } else {
+            ((seq.axes[2], angles[2]), (seq.axes[1], angles[1]), (seq.axes[0], angles[0]))
+        };
+        let (s1, c1) = (f0.1 * T::HALF).sin_cos();
+        let (s2, c2) = (f1.1 * T::HALF).sin_cos();
+        let (s3, c3) = (f2.1 * T::HALF).sin_cos();
+        let (u, v) = (f0.0.index(), f1.0.index());
+        let k = 3 - u - v;
+        // (c1 + s1 e_u)(c2 + s2 e_v) with u ≠ v: e_u × e_v = ±e_k.
+        let mut p = [T::ZERO; 3];
+        p[u] = s1 * c2;
+        p[v] = c1 * s2;
+        p[k] = if parity(u, v) { s1 * s2 } else { -(s1 * s2) };
+        let pw = c1 * c2;
+        // Times (c3 + s3 e_t): w = pw c3 − s3 p_t; v = c3 p + s3 pw e_t + s3 (p × e_t).
+        let t = f2.0.index();
+        let (a, b) = match t {
+            0 => (1, 2),
+            1 => (2, 0),
+            _ => (0, 1),
+        };
+        // p × e_t has p_b at a and −p_a at b (t, a, b cyclic).
+        let mut r = [T::ZERO; 3];
+        r[t] = c3 * p[t] + s3 * pw;
+        r[a] = c3 * p[a] + s3 * p[b];
+        r[b] = c3 * p[b] - s3 * p[a];
+        let w = pw * c3 - s3 * p[t];
+        Self::from_xyzw(r[0], r[1], r[2], w)
+    }
+
+    /// Euler angles (radians) of the rotation in the convention `seq`, in the order of the
+    /// sequence's letters, with `true` when gimbal lock was met.
+    ///
+    /// Ranges are scipy's: first and third angle in [−π, π]; the middle one in [−π/2, π/2]
+    /// for Tait–Bryan and [0, π] for proper sequences. At gimbal lock (middle angle within
+    /// [`EulerSeq::gimbal_threshold`] of ±π/2, resp. 0 or π) only the sum or difference of
+    /// the outer angles is defined: the third angle is set to 0 and the first carries the whole
+    /// rotation, as scipy does. The rotation is always reproduced by
+    /// [`Quaternion::from_euler`]. Works for any non-zero scale of `self`; NaN in gives NaN out.
+    ///
+    /// Computed straight from the quaternion with Bernardes & Viollet's method (three `atan2`,
+    /// one `sqrt`): accurate in every range, including the middle angle near ±π/2.
+    ///
+    /// ```
+    /// use putar::{DQuat, EulerSeq};
+    /// let q = DQuat::from_euler(EulerSeq::ZXZ, [0.4, 1.2, -2.0]);
+    /// let (a, lock) = q.to_euler(EulerSeq::ZXZ);
+    /// assert!(!lock);
+    /// assert!((a[0] - 0.4).abs() < 1e-15 && (a[1] - 1.2).abs() < 1e-15 && (a[2] + 2.0).abs() < 1e-15);
+    /// // Gimbal lock: pitch +90° in YXZ; the third angle becomes 0, the rotation is kept.
+    /// let locked = DQuat::from_euler(EulerSeq::YXZ, [0.3, std::f64::consts::FRAC_PI_2, 0.5]);
+    /// let (b, lock) = locked.to_euler(EulerSeq::YXZ);
+    /// assert!(lock && b[2] == 0.0);
+    /// assert!(DQuat::from_euler(EulerSeq::YXZ, b).rotation_eq(locked, 1e-12));
+    /// ```
+    #[inline]
+    pub fn to_euler(self, seq: EulerSeq) -> ([T; 3], bool) {
+        // Extrinsic a-b-c is intrinsic c-b-a with the angles reversed.
+        let (i, j, k) = if seq.intrinsic {
+            (seq.axes[0].index(), seq.axes[1].index(), seq.axes[2].index())
+        } else {
+            (seq.axes[2].index(), seq.axes[1].index(), seq.axes[0].index())
+        };
+        let proper = i == k;
+        let k3 = 3 - i - j;
+        let even = parity(i, j);
+        let q = [self.x, self.y, self.z];
+        let (w, qi, qj) = (self.w, q[i], q[j]);
+        let qk = if even { q[k3] } else { -q[k3] };
+        // Proper i-j-i, q = q_i(α) q_j(β) q_i(γ), gives
+        //   w = cos(β/2) cos((α+γ)/2),  q_i = cos(β/2) sin((α+γ)/2),
+        //   q_j = sin(β/2) cos((α−γ)/2), ε q_k = sin(β/2) sin((α−γ)/2).
+        // Tait–Bryan i-j-k: q · q_j(π/2) is proper i-j-i with angles (α, β + π/2, −ε γ).
+        let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
+        let nab = a * a + b * b;
+        let ncd = c * c + d * d;
+        let beta = (T::TWO * (nab * ncd).sqrt()).atan2(nab - ncd);
+        let half_sum = b.atan2(a);
+        let half_diff = d.atan2(c);
+        let eps = EulerSeq::gimbal_threshold::<T>();
+        let lock_zero = beta <= eps;
+        let lock_pi = beta >= T::PI - eps;
+        let (first, third) = if !(lock_zero || lock_pi) {
+            (wrap_pi(half_sum + half_diff), wrap_pi(half_sum - half_diff))
+        } else if seq.intrinsic {
+            // Output third angle (γ) is 0: α carries α ± γ.
+            (wrap_pi(T::TWO * if lock_zero { half_sum } else { half_diff }), T::ZERO)
+        } else {
+            // Output third angle is the intrinsic first (α): γ carries it.
+            (T::ZERO, wrap_pi(T::TWO * if lock_zero { half_sum } else { -half_diff }))
+        };
+        let (middle, third) = if proper {
+            (beta, third)
+        } else {
+            // γ = −ε γ' (ε = +1 for even i-j-k).
+            (beta - T::FRAC_PI_2, if even { T::ZERO - third } else { third })
+        };
+        let out = if seq.intrinsic { [first, middle, third] } else { [third, middle, first] };
+        (out, lock_zero || lock_pi)
+    }
+}
