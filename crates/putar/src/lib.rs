@@ -34,6 +34,7 @@
 extern crate alloc;
 
 mod axis_angle;
+pub mod camera;
 mod construct;
 mod decompose;
 mod error;
@@ -42,6 +43,7 @@ mod interop;
 mod interp;
 mod mat3;
 mod matrix;
+pub mod motion;
 mod quat;
 mod real;
 mod sym4;
