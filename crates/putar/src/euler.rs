@@ -274,15 +274,16 @@ impl FromStr for EulerSeq {
         let mut axes = [Axis::X; 3];
         let (mut upper, mut lower) = (false, false);
         for (slot, c) in axes.iter_mut().zip(s.chars()) {
-            *slot =
-                match c {
-                    'x' | 'X' => Axis::X,
-                    'y' | 'Y' => Axis::Y,
-                    'z' | 'Z' => Axis::Z,
-                    other => return Err(err(format!(
+            *slot = match c {
+                'x' | 'X' => Axis::X,
+                'y' | 'Y' => Axis::Y,
+                'z' | 'Z' => Axis::Z,
+                other => {
+                    return Err(err(format!(
                         "\"{s}\" contains '{other}'; only the axis letters x, y, z (or X, Y, Z) are allowed"
-                    ))),
-                };
+                    )))
+                }
+            };
             if c.is_ascii_uppercase() {
                 upper = true;
             } else {

@@ -36,6 +36,7 @@ extern crate alloc;
 mod axis_angle;
 pub mod camera;
 mod construct;
+pub mod convention;
 mod decompose;
 mod error;
 mod euler;
@@ -52,6 +53,7 @@ mod sym4;
 mod vec3;
 
 pub use error::Error;
+pub use convention::{Frame, FrameChange, Handedness, SignedAxis};
 pub use euler::{Axis, EulerSeq};
 pub use fit::{align_vectors, markley_mean, Alignment};
 pub use mat3::{Matrix3, Matrix4};
