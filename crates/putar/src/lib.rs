@@ -52,8 +52,8 @@ mod real;
 mod sym4;
 mod vec3;
 
-pub use error::Error;
 pub use convention::{Frame, FrameChange, Handedness, SignedAxis};
+pub use error::Error;
 pub use euler::{Axis, EulerSeq};
 pub use fit::{align_vectors, markley_mean, Alignment};
 pub use mat3::{Matrix3, Matrix4};
