@@ -122,7 +122,8 @@ impl<T: Real> Quaternion<T> {
     }
 
     /// The shortest rotation taking the direction of `from` to the direction of `to` (Unity's
-    /// `FromToRotation`, Unreal's `FindBetween`). Neither vector needs to be unit.
+    /// `FromToRotation`, Unreal's `FindBetween`). Neither vector needs to be unit, and any
+    /// finite magnitude works (huge or tiny inputs are rescaled by powers of two on a cold path).
     ///
     /// Exact for parallel vectors (identity); for exactly opposite vectors a 180° turn about
     /// `from.any_orthonormal()`. Near-opposite vectors stay accurate: the cross product is
@@ -140,8 +141,24 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
+        let nn2 = from.length_squared() * to.length_squared();
+        if !(nn2 > T::TINY_SQUARED && nn2 < T::HUGE_SQUARED) {
+            // |from||to| so large or small that the squares overflow or underflow (or zero/NaN
+            // input): rescale by powers of two, which leaves the directions exact.
+            return Self::from_to_rescaled(from, to);
+        }
+        Self::from_to_scaled(from, to, nn2.sqrt())
+    }
+
+    #[cold]
+    fn from_to_rescaled(from: Vector3<T>, to: Vector3<T>) -> Self {
+        let (from, to) = (rescale_pow2(from), rescale_pow2(to));
+        Self::from_to_scaled(from, to, (from.length_squared() * to.length_squared()).sqrt())
+    }
+
+    #[inline(always)]
+    fn from_to_scaled(from: Vector3<T>, to: Vector3<T>, nn: T) -> Self {
         let d = from.dot(to);
-        let nn = (from.length_squared() * to.length_squared()).sqrt();
         if d >= T::ZERO {
             Self::from_scalar_vector(nn + d, from.cross(to)).normalize()
         } else {
