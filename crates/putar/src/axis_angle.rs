@@ -14,7 +14,8 @@ impl<T: Real> Quaternion<T> {
     /// use putar::{DQuat, DVec3};
     /// let q = DQuat::from_axis_angle(DVec3::Y, std::f64::consts::FRAC_PI_2);
     /// let h = std::f64::consts::FRAC_1_SQRT_2;
-    /// assert!(q.abs_diff_eq(DQuat::from_wxyz(h, 0.0, h, 0.0), 1e-16));
+    /// // sin(π/4) and √½ may differ by an ulp.
+    /// assert!(q.abs_diff_eq(DQuat::from_wxyz(h, 0.0, h, 0.0), 4e-16));
     /// ```
     #[inline]
     pub fn from_axis_angle(axis: Vector3<T>, angle: T) -> Self {
