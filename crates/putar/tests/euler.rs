@@ -1,0 +1,351 @@
+//! Euler angles in all 24 conventions: parsing, grid and random round trips, gimbal lock,
+//! ranges, and a differential test against glam's `EulerRot`.
+
+use putar::{Axis, DQuat, Error, EulerSeq, Quat};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// SplitMix64: a small deterministic generator so the random tests are reproducible.
+struct Rng(u64);
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    fn quat(&mut self) -> DQuat {
+        loop {
+            let q = DQuat::from_xyzw(
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            );
+            let n = q.length_squared();
+            if n > 1e-3 && n <= 1.0 {
+                return q.normalize();
+            }
+        }
+    }
+}
+
+/// |a − b| modulo 2π.
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(2.0 * PI);
+    d.min(2.0 * PI - d)
+}
+
+/// The middle-angle range of a sequence.
+fn middle_range(seq: EulerSeq) -> (f64, f64) {
+    if seq.is_proper() {
+        (0.0, PI)
+    } else {
+        (-FRAC_PI_2, FRAC_PI_2)
+    }
+}
+
+/// Distance of the middle angle from gimbal lock (radians).
+fn lock_distance(seq: EulerSeq, middle: f64) -> f64 {
+    let (lo, hi) = middle_range(seq);
+    (middle - lo).abs().min((hi - middle).abs())
+}
+
+fn check_ranges(seq: EulerSeq, a: [f64; 3]) {
+    let (lo, hi) = middle_range(seq);
+    assert!((-PI..=PI).contains(&a[0]), "{seq}: first angle {} out of [-π, π]", a[0]);
+    assert!((-PI..=PI).contains(&a[2]), "{seq}: third angle {} out of [-π, π]", a[2]);
+    assert!((lo..=hi).contains(&a[1]), "{seq}: middle angle {} out of [{lo}, {hi}]", a[1]);
+}
+
+#[test]
+fn all_24_sequences_are_distinct_and_display_round_trips() {
+    let mut names: Vec<String> = EulerSeq::ALL.iter().map(|s| s.to_string()).collect();
+    for (seq, name) in EulerSeq::ALL.iter().zip(&names) {
+        assert_eq!(name.parse::<EulerSeq>().unwrap(), *seq);
+        assert_eq!(seq.is_intrinsic(), name.chars().all(|c| c.is_ascii_uppercase()));
+        assert_eq!(seq.reversed().reversed(), *seq);
+    }
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), 24);
+    assert_eq!(EulerSeq::ALL.iter().filter(|s| s.is_proper()).count(), 12);
+    assert_eq!("zxy".parse::<EulerSeq>().unwrap().axes(), [Axis::Z, Axis::X, Axis::Y]);
+}
+
+#[test]
+fn parse_errors_say_why() {
+    let msg = |s: &str| s.parse::<EulerSeq>().unwrap_err().to_string();
+    assert_eq!(
+        msg("XyZ"),
+        "invalid Euler sequence: \"XyZ\" mixes upper case (intrinsic) and lower case (extrinsic) letters; use all upper or all lower case"
+    );
+    assert_eq!(
+        msg("XXY"),
+        "invalid Euler sequence: \"XXY\" repeats axis X in adjacent positions 1 and 2; consecutive rotations must be about different axes"
+    );
+    assert_eq!(
+        msg("zyy"),
+        "invalid Euler sequence: \"zyy\" repeats axis Y in adjacent positions 2 and 3; consecutive rotations must be about different axes"
+    );
+    assert_eq!(
+        msg("XY"),
+        "invalid Euler sequence: \"XY\" has 2 characters; expected exactly 3 axis letters such as \"XYZ\" (intrinsic) or \"xyz\" (extrinsic)"
+    );
+    assert_eq!(
+        msg("XYZX"),
+        "invalid Euler sequence: \"XYZX\" has 4 characters; expected exactly 3 axis letters such as \"XYZ\" (intrinsic) or \"xyz\" (extrinsic)"
+    );
+    assert_eq!(
+        msg("XWZ"),
+        "invalid Euler sequence: \"XWZ\" contains 'W'; only the axis letters x, y, z (or X, Y, Z) are allowed"
+    );
+    assert!(matches!("".parse::<EulerSeq>(), Err(Error::Parse { what: "Euler sequence", .. })));
+}
+
+#[test]
+fn from_euler_is_the_product_of_axis_rotations() {
+    let axis_q = |a: Axis, t: f64| match a {
+        Axis::X => DQuat::from_rotation_x(t),
+        Axis::Y => DQuat::from_rotation_y(t),
+        Axis::Z => DQuat::from_rotation_z(t),
+    };
+    let angles = [0.7, -1.3, 2.2];
+    for seq in EulerSeq::ALL {
+        let [a, b, c] = seq.axes();
+        let expected = if seq.is_intrinsic() {
+            axis_q(a, angles[0]) * axis_q(b, angles[1]) * axis_q(c, angles[2])
+        } else {
+            axis_q(c, angles[2]) * axis_q(b, angles[1]) * axis_q(a, angles[0])
+        };
+        let q = DQuat::from_euler(seq, angles);
+        assert!(q.abs_diff_eq(expected, 1e-15), "{seq}: {q:?} vs {expected:?}");
+        assert!((q.length() - 1.0).abs() < 1e-15);
+        // Intrinsic ABC (a, b, c) = extrinsic cba (c, b, a).
+        let r = DQuat::from_euler(seq.reversed(), [angles[2], angles[1], angles[0]]);
+        assert!(q.abs_diff_eq(r, 1e-15), "{seq} vs {}", seq.reversed());
+    }
+}
+
+#[test]
+fn grid_round_trip_all_sequences() {
+    let step = 15.0f64.to_radians();
+    let outer: Vec<f64> = (-12..=12).map(|i| i as f64 * step).collect();
+    let mut checked = 0;
+    let mut locks = 0;
+    for seq in EulerSeq::ALL {
+        let (lo, _) = middle_range(seq);
+        let middle: Vec<f64> = (0..=12).map(|i| lo + i as f64 * step).collect();
+        for &a in &outer {
+            for &b in &middle {
+                for &c in &outer {
+                    let q = DQuat::from_euler(seq, [a, b, c]);
+                    let (r, lock) = q.to_euler(seq);
+                    check_ranges(seq, r);
+                    let at_lock = lock_distance(seq, b) < 1e-9;
+                    assert_eq!(lock, at_lock, "{seq} {a} {b} {c}: lock flag {lock}");
+                    let back = DQuat::from_euler(seq, r);
+                    assert!(back.angle_between(q) < 1e-14, "{seq} {a} {b} {c}: {r:?}");
+                    if at_lock {
+                        locks += 1;
+                        assert_eq!(r[2], 0.0, "{seq}: third angle must be 0 at gimbal lock");
+                        assert!((r[1] - b).abs() < 1e-12);
+                    } else {
+                        assert!(angle_diff(r[0], a) < 1e-12, "{seq} {a} {b} {c}: {r:?}");
+                        assert!((r[1] - b).abs() < 1e-12, "{seq} {a} {b} {c}: {r:?}");
+                        assert!(angle_diff(r[2], c) < 1e-12, "{seq} {a} {b} {c}: {r:?}");
+                    }
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(checked, 24 * 25 * 13 * 25);
+    assert_eq!(locks, 24 * 25 * 2 * 25);
+}
+
+#[test]
+fn random_round_trip_100k_per_sequence() {
+    let mut rng = Rng(0x5eed_e1e7);
+    let mut worst_far = 0.0f64; // angle error with the middle angle ≥ 1e-3 rad from lock
+    let mut worst_rotation = 0.0f64;
+    for seq in EulerSeq::ALL {
+        let (lo, hi) = middle_range(seq);
+        for _ in 0..100_000 {
+            let a = [rng.range(-PI, PI), rng.range(lo, hi), rng.range(-PI, PI)];
+            let q = DQuat::from_euler(seq, a);
+            let (r, lock) = q.to_euler(seq);
+            check_ranges(seq, r);
+            worst_rotation = worst_rotation.max(DQuat::from_euler(seq, r).angle_between(q));
+            if lock_distance(seq, a[1]) > 1e-3 {
+                assert!(!lock);
+                let e = angle_diff(r[0], a[0]).max((r[1] - a[1]).abs()).max(angle_diff(r[2], a[2]));
+                worst_far = worst_far.max(e);
+            }
+        }
+    }
+    println!("worst angle error away from lock: {worst_far:e}; worst rotation error: {worst_rotation:e}");
+    assert!(worst_far < 1e-12, "{worst_far:e}");
+    assert!(worst_rotation < 1e-14, "{worst_rotation:e}");
+}
+
+#[test]
+fn random_quaternions_decompose_and_recompose() {
+    let mut rng = Rng(42);
+    for seq in EulerSeq::ALL {
+        for _ in 0..20_000 {
+            let q = rng.quat();
+            let (r, _) = q.to_euler(seq);
+            check_ranges(seq, r);
+            let back = DQuat::from_euler(seq, r);
+            assert!(back.angle_between(q) < 1e-14, "{seq}: {q:?} → {r:?}");
+        }
+    }
+}
+
+#[test]
+fn near_gimbal_lock_keeps_the_rotation() {
+    // Middle angles 1e-4 … 1e-12 rad from lock: above the threshold (1e-7) the angles are
+    // decomposed, below it the lock rule applies; the rotation is kept either way.
+    let mut rng = Rng(7);
+    for seq in EulerSeq::ALL {
+        let (lo, hi) = middle_range(seq);
+        for k in [4, 5, 6, 8, 9, 10, 11, 12] {
+            let d = 10f64.powi(-k);
+            for b in [lo + d, hi - d] {
+                let a = [rng.range(-PI, PI), b, rng.range(-PI, PI)];
+                let q = DQuat::from_euler(seq, a);
+                let (r, lock) = q.to_euler(seq);
+                assert_eq!(lock, d < 1e-7, "{seq} d={d:e}");
+                check_ranges(seq, r);
+                // Locked: error at most about the threshold (the dropped commutator).
+                let tol = if lock { 3e-7 } else { 1e-13 };
+                assert!(DQuat::from_euler(seq, r).angle_between(q) < tol, "{seq} d={d:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn gimbal_lock_first_angle_carries_the_rotation() {
+    // Intrinsic ZYZ at β = 0: only α + γ is defined; scipy gives (α + γ, 0, 0).
+    let q = DQuat::from_euler(EulerSeq::ZYZ, [0.5, 0.0, 0.25]);
+    let (r, lock) = q.to_euler(EulerSeq::ZYZ);
+    assert!(lock);
+    assert!((r[0] - 0.75).abs() < 1e-15 && r[1] == 0.0 && r[2] == 0.0, "{r:?}");
+    // β = π: α − γ is defined.
+    let q = DQuat::from_euler(EulerSeq::ZYZ, [0.5, PI, 0.25]);
+    let (r, lock) = q.to_euler(EulerSeq::ZYZ);
+    assert!(lock && (r[0] - 0.25).abs() < 1e-15 && r[2] == 0.0, "{r:?}");
+    // Extrinsic: the third angle is still the one set to 0.
+    let q = DQuat::from_euler(EulerSeq::XYZ_EXTRINSIC, [0.3, FRAC_PI_2, 0.4]);
+    let (r, lock) = q.to_euler(EulerSeq::XYZ_EXTRINSIC);
+    assert!(lock && r[2] == 0.0);
+    assert!(DQuat::from_euler(EulerSeq::XYZ_EXTRINSIC, r).angle_between(q) < 1e-15);
+    // x then y = 90° then z about world axes: x and z become the same world axis (negated),
+    // so x carries x − z.
+    assert!((r[0] - (0.3 - 0.4)).abs() < 1e-15, "{r:?}");
+}
+
+#[test]
+fn scale_invariance_and_nan() {
+    let q = DQuat::from_euler(EulerSeq::XZX, [1.0, 2.0, -0.5]);
+    let (a, _) = q.to_euler(EulerSeq::XZX);
+    let (b, _) = (q * 1e5).to_euler(EulerSeq::XZX);
+    let (c, _) = (-q).to_euler(EulerSeq::XZX);
+    for i in 0..3 {
+        assert!((a[i] - b[i]).abs() < 1e-14 && angle_diff(a[i], c[i]) < 1e-14);
+    }
+    let (n, lock) = DQuat::NAN.to_euler(EulerSeq::XYZ);
+    assert!(n.iter().all(|v| v.is_nan()) && !lock);
+    assert!(DQuat::from_euler(EulerSeq::XYZ, [f64::NAN, 0.0, 0.0]).is_nan());
+}
+
+#[test]
+fn f32_round_trip() {
+    let mut rng = Rng(99);
+    let mut worst = 0.0f64;
+    for seq in EulerSeq::ALL {
+        let (lo, hi) = middle_range(seq);
+        for _ in 0..20_000 {
+            let a = [rng.range(-PI, PI) as f32, rng.range(lo, hi) as f32, rng.range(-PI, PI) as f32];
+            let q = Quat::from_euler(seq, a);
+            let (r, _) = q.to_euler(seq);
+            let back = Quat::from_euler(seq, r).cast::<f64>();
+            worst = worst.max(back.angle_between(q.cast::<f64>().normalize()));
+        }
+    }
+    println!("f32 worst rotation error: {worst:e}");
+    assert!(worst < 2e-6, "{worst:e}");
+}
+
+fn glam_rot(seq: EulerSeq) -> glam::EulerRot {
+    use glam::EulerRot::*;
+    let s = seq.to_string();
+    match s.as_str() {
+        "XYZ" => XYZ,
+        "XZY" => XZY,
+        "YXZ" => YXZ,
+        "YZX" => YZX,
+        "ZXY" => ZXY,
+        "ZYX" => ZYX,
+        "XYX" => XYX,
+        "XZX" => XZX,
+        "YXY" => YXY,
+        "YZY" => YZY,
+        "ZXZ" => ZXZ,
+        "ZYZ" => ZYZ,
+        "xyz" => XYZEx,
+        "xzy" => XZYEx,
+        "yxz" => YXZEx,
+        "yzx" => YZXEx,
+        "zxy" => ZXYEx,
+        "zyx" => ZYXEx,
+        "xyx" => XYXEx,
+        "xzx" => XZXEx,
+        "yxy" => YXYEx,
+        "yzy" => YZYEx,
+        "zxz" => ZXZEx,
+        "zyz" => ZYZEx,
+        _ => unreachable!("all 24 sequences are listed"),
+    }
+}
+
+#[test]
+fn differential_against_glam_euler_rot() {
+    // glam 0.30 supports all 24 conventions with the same meaning (upper = intrinsic,
+    // `Ex` = extrinsic).
+    let mut rng = Rng(2024);
+    let mut worst_angles = 0.0f64;
+    for seq in EulerSeq::ALL {
+        let rot = glam_rot(seq);
+        let (lo, hi) = middle_range(seq);
+        for _ in 0..10_000 {
+            let a = [rng.range(-PI, PI), rng.range(lo, hi), rng.range(-PI, PI)];
+            let ours = DQuat::from_euler(seq, a);
+            let g = glam::DQuat::from_euler(rot, a[0], a[1], a[2]);
+            let theirs = DQuat::from_xyzw(g.x, g.y, g.z, g.w);
+            assert!(ours.abs_diff_eq(theirs, 1e-15), "{seq} {a:?}: {ours:?} vs {theirs:?}");
+            // Decomposition: same angles away from gimbal lock (glam uses the same ranges).
+            let (r, _) = ours.to_euler(seq);
+            let (mut g0, mut g1, mut g2) = g.to_euler(rot);
+            if seq.is_proper() && g1 < 0.0 {
+                // glam returns proper sequences with the middle angle in [−π, 0) too; the
+                // equivalent triple (α + π, −β, γ + π) is in scipy's range [0, π].
+                (g0, g1, g2) = (g0 + PI, -g1, g2 + PI);
+            }
+            let back = DQuat::from_euler(seq, [g0, g1, g2]);
+            assert!(back.angle_between(ours) < 1e-9, "{seq}: glam's angles do not rebuild the rotation");
+            if lock_distance(seq, a[1]) > 1e-3 {
+                let e = angle_diff(r[0], g0).max((r[1] - g1).abs()).max(angle_diff(r[2], g2));
+                worst_angles = worst_angles.max(e);
+                assert!(e < 1e-9, "{seq} {a:?}: ours {r:?} glam ({g0}, {g1}, {g2})");
+            }
+        }
+    }
+    println!("worst angle difference putar vs glam (away from lock): {worst_angles:e}");
+}
