@@ -1,0 +1,683 @@
+"""putar: quaternion rotations for game engines and the tools around them.
+
+``putar.Rotation`` is a drop-in replacement for ``scipy.spatial.transform.Rotation``
+(scipy 1.17 API and semantics, N-d shapes, same exceptions and messages), computed by the
+Rust core crate ``putar`` with the GIL released. ``putar.Slerp`` and ``putar.RotationSpline``
+follow scipy's classes of the same names.
+
+Conventions: quaternions are stored x, y, z, w (scalar last) unless ``scalar_first=True``;
+rotations are active and act on column vectors; ``p * q`` applies ``q`` first; angles are
+radians unless ``degrees=True``.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+import re
+import warnings
+
+import numpy as np
+
+from . import _putar
+
+__all__ = ["Rotation", "Slerp"]
+
+_SEQ_AXES_MSG = "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {}"
+_GIMBAL_MSG = (
+    "Gimbal lock detected. Setting third angle to zero since it is not possible "
+    "to uniquely determine all angles."
+)
+
+
+def _f64(x):
+    """float64 view or copy of array-like `x` (scipy promotes every numpy input to float64)."""
+    a = np.asarray(x)
+    if a.dtype != np.float64:
+        if a.dtype.kind not in "biuf":
+            a = np.asarray(x, dtype=np.float64)
+        else:
+            a = a.astype(np.float64)
+    return a
+
+
+def _c(a):
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _broadcastable(s1, s2):
+    try:
+        np.broadcast_shapes(s1, s2)
+        return True
+    except ValueError:
+        return False
+
+
+def _check_seq(seq, max_len=3, exact=False):
+    if not isinstance(seq, str):
+        raise TypeError(f"Expected `seq` to be a string, got {type(seq).__name__}")
+    n = len(seq)
+    if exact:
+        if n != 3:
+            raise ValueError(f"Expected 3 axes, got {seq}.")
+    elif n < 1 or n > max_len:
+        raise ValueError(
+            "Expected axis specification to be a non-empty string of up to 3 characters, "
+            f"got {seq}"
+        )
+    intrinsic = re.match(r"^[XYZ]{1,3}$", seq) is not None
+    extrinsic = re.match(r"^[xyz]{1,3}$", seq) is not None
+    if not (intrinsic or extrinsic):
+        raise ValueError(_SEQ_AXES_MSG.format(seq))
+    if any(seq[i] == seq[i + 1] for i in range(n - 1)):
+        raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+    return intrinsic
+
+
+def _pad_seq(seq):
+    """Extend a 1- or 2-letter sequence to 3 letters (the extra axes get angle 0)."""
+    s = seq
+    for c in "xyz" if seq.islower() else "XYZ":
+        if len(s) == 3:
+            break
+        if c != s[-1]:
+            s = s + c
+    return s
+
+
+def _as_rng(rng):
+    if isinstance(rng, (np.random.Generator, np.random.RandomState)):
+        return rng
+    return np.random.default_rng(rng)
+
+
+class Rotation:
+    """Rotations in 3 dimensions, scipy-compatible (``scipy.spatial.transform.Rotation``).
+
+    A ``Rotation`` holds one rotation (``single`` is True, ``shape == ()``) or an N-d array of
+    rotations (``shape`` is the leading shape of the stored ``(..., 4)`` quaternion array).
+    Construct it with the ``from_*`` class methods; read it with the ``as_*`` methods.
+    """
+
+    __slots__ = ("_quat", "_single", "__weakref__")
+
+    def __init__(self, quat, normalize=True, copy=True, scalar_first=False):
+        q = _f64(quat)
+        if q.ndim == 0 or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+        self._single = q.ndim == 1
+        if self._single:
+            q = q[None, :]
+        if normalize or scalar_first:
+            q = _putar.from_quat(_c(q), scalar_first, normalize)
+        elif copy:
+            q = np.array(q, dtype=np.float64, copy=True)
+        self._quat = q
+
+    @classmethod
+    def _raw(cls, quat, single=None):
+        r = object.__new__(cls)
+        if single is None:
+            single = quat.ndim == 1
+        if quat.ndim == 1:
+            quat = quat[None, :]
+        r._quat = quat
+        r._single = single
+        return r
+
+    def _out(self, arr):
+        return arr[0] if self._single else arr
+
+    # ----------------------------------------------------------------- constructors
+    @classmethod
+    def from_quat(cls, quat, *, scalar_first=False):
+        """Initialize from quaternions (x, y, z, w; or w, x, y, z with ``scalar_first``),
+        normalized. Shape ``(4,)`` gives a single rotation, ``(..., 4)`` an array of them.
+        Raises ValueError for zero-norm (or NaN-norm) quaternions."""
+        return cls(quat, normalize=True, scalar_first=scalar_first)
+
+    @classmethod
+    def from_matrix(cls, matrix, *, assume_valid=False):
+        """Initialize from rotation matrices ``(3, 3)`` or ``(..., 3, 3)``. Matrices that are
+        not orthogonal are replaced by the nearest rotation (orthogonal polar factor); a
+        non-positive determinant raises ValueError. ``assume_valid=True`` skips the checks."""
+        m = _f64(matrix)
+        if m.ndim < 2 or m.shape[-2:] != (3, 3):
+            raise ValueError(
+                f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}"
+            )
+        q, bad_det, bad_fin = _putar.from_matrix(_c(m), bool(assume_valid))
+        flat = m.reshape(-1, 3, 3)
+        if bad_det >= 0 and (bad_fin < 0 or bad_det < bad_fin):
+            raise ValueError(
+                "Non-positive determinant (left-handed or null coordinate frame) in "
+                f"rotation matrix {bad_det}: {flat[bad_det]}."
+            )
+        if bad_fin >= 0:
+            raise np.linalg.LinAlgError("SVD did not converge")
+        return cls._raw(q)
+
+    @classmethod
+    def from_rotvec(cls, rotvec, degrees=False):
+        """Initialize from rotation vectors (axis × angle), ``(3,)`` or ``(..., 3)``."""
+        v = _f64(rotvec)
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
+        return cls._raw(_putar.from_rotvec(_c(v), math.pi / 180 if degrees else 1.0))
+
+    @classmethod
+    def from_mrp(cls, mrp):
+        """Initialize from modified Rodrigues parameters ``(3,)`` or ``(..., 3)``."""
+        v = _f64(mrp)
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {v.shape}")
+        return cls._raw(_putar.from_mrp(_c(v)))
+
+    @classmethod
+    def from_euler(cls, seq, angles, degrees=False):
+        """Initialize from Euler angles. ``seq``: up to 3 letters, lowercase extrinsic
+        ('xyz') or uppercase intrinsic ('XYZ'); ``angles`` shape ``(len(seq),)`` for one
+        rotation or ``(..., len(seq))`` (a scalar or ``(N,)`` for a 1-letter sequence)."""
+        _check_seq(seq)
+        a = _f64(angles)
+        n = len(seq)
+        if a.ndim == 0:
+            a = a[None]
+        if n == 1 and a.ndim == 1 and a.shape[-1] != 1:
+            a = a[:, None]
+        if a.shape[-1] != n:
+            raise ValueError(
+                "Expected last dimension of `angles` to match number of sequence axes "
+                f"specified, got {a.shape[-1]}."
+            )
+        single = a.ndim == 1
+        if n < 3:
+            pad = np.zeros(a.shape[:-1] + (3 - n,))
+            a = np.concatenate([a, pad], axis=-1)
+            seq = _pad_seq(seq)
+        q = _putar.from_euler(seq, _c(a), math.pi / 180 if degrees else 1.0)
+        return cls._raw(q, single)
+
+    @classmethod
+    def from_davenport(cls, axes, order, angles, degrees=False):
+        """Initialize from Davenport angles about 1 to 3 given axes (consecutive axes must
+        be orthogonal); ``order`` is 'e' (extrinsic) or 'i' (intrinsic)."""
+        ax = _f64(axes)
+        if order not in ("e", "extrinsic", "i", "intrinsic"):
+            raise ValueError(
+                f"order should be 'e'/'extrinsic' or 'i'/'intrinsic', got {order}"
+            )
+        extrinsic = order in ("e", "extrinsic")
+        if ax.ndim == 1:
+            ax = ax[None, :]
+        if ax.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        if ax.ndim > 2:
+            raise ValueError(f"Expected axes to be of shape (N, 3), got {ax.shape}")
+        n = ax.shape[0]
+        if n < 1 or n > 3:
+            raise ValueError(f"Expected up to 3 axes, got {n}")
+        norms = np.linalg.norm(ax, axis=-1)
+        ax = ax / norms[:, None]
+        for i in range(n - 1):
+            if abs(float(ax[i] @ ax[i + 1])) > 1e-7:
+                raise ValueError("Consecutive axes must be orthogonal.")
+        a = _f64(angles)
+        if a.ndim == 0:
+            a = a[None]
+        if n == 1 and a.ndim == 1 and a.shape[-1] != 1:
+            a = a[:, None]
+        if a.shape[-1] != n:
+            raise ValueError(
+                "Expected `angles` to match number of axes, got "
+                f"{a.shape[-1]} angles and {n} axes."
+            )
+        single = a.ndim == 1
+        if degrees:
+            a = np.deg2rad(a)
+        rv = a[..., :, None] * ax
+        parts = [cls.from_rotvec(rv[..., i, :]) for i in range(n)]
+        res = parts[0]
+        for p in parts[1:]:
+            res = (p * res) if extrinsic else (res * p)
+        q = res.as_quat()
+        return cls._raw(q[0] if single and q.ndim > 1 else q, single)
+
+    @classmethod
+    def identity(cls, num=None, *, shape=None):
+        """The identity rotation: single (``num=None``), ``num`` of them, or ``shape``."""
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` or `shape` can be specified.")
+        if num is not None:
+            shape = (operator.index(num),)
+        elif shape is None:
+            shape = ()
+        elif isinstance(shape, (int, np.integer)):
+            shape = (int(shape),)
+        elif not (isinstance(shape, tuple) and all(isinstance(s, (int, np.integer)) for s in shape)):
+            raise ValueError("`shape` must be an int or a tuple of ints or None.")
+        q = np.zeros(tuple(shape) + (4,))
+        q[..., 3] = 1.0
+        return cls._raw(q)
+
+    @classmethod
+    def random(cls, num=None, rng=None, *, shape=None, random_state=None):
+        """Uniformly distributed random rotations (normalized Gaussian 4-vectors; the same
+        stream as scipy for the same ``rng``)."""
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` or `shape` can be specified.")
+        if random_state is not None:
+            if rng is not None:
+                raise TypeError("Cannot pass both `rng` and `random_state`.")
+            if isinstance(random_state, (np.random.Generator, np.random.RandomState)):
+                gen = random_state
+            elif random_state is None:
+                gen = np.random.mtrand._rand
+            else:
+                gen = np.random.RandomState(random_state)
+        else:
+            gen = _as_rng(rng)
+        if num is not None:
+            size = (num, 4)
+        elif shape is not None:
+            if isinstance(shape, (int, np.integer)):
+                shape = (int(shape),)
+            size = tuple(shape) + (4,)
+        else:
+            size = (4,)
+        return cls(gen.normal(size=size), normalize=True, copy=False)
+
+    @classmethod
+    def concatenate(cls, rotations):
+        """Concatenate a sequence of Rotation objects (single ones count as one each)."""
+        if isinstance(rotations, Rotation):
+            return cls(rotations.as_quat(), normalize=False, copy=True)
+        if not all(isinstance(x, Rotation) for x in rotations):
+            raise TypeError("input must contain Rotation objects only")
+        quats = np.concatenate([np.atleast_2d(x.as_quat()) for x in rotations])
+        return cls._raw(quats, False)
+
+    @classmethod
+    def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
+        """Estimate the rotation C minimising Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem).
+
+        Returns ``(rotation, rssd)`` or ``(rotation, rssd, sensitivity)``. One pair, or one
+        infinite weight, aligns that primary pair exactly."""
+        a_in = _f64(a)
+        b_in = _f64(b)
+        a2 = np.atleast_2d(a_in)
+        b2 = np.atleast_2d(b_in)
+        if a2.shape[-1] != 3:
+            raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a_in.shape}")
+        if b2.shape[-1] != 3:
+            raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b_in.shape}")
+        if a2.shape != b2.shape:
+            raise ValueError(
+                "Expected inputs `a` and `b` to have same shapes"
+                f", got {a_in.shape} and {b_in.shape} respectively."
+            )
+        if a2.ndim > 2:
+            raise ValueError(
+                "Expected inputs `a` and `b` to have shape (3,) or (N, 3), got "
+                f"{a_in.shape} and {b_in.shape} respectively."
+            )
+        n = a2.shape[0]
+        if weights is None:
+            w = np.ones(n)
+        else:
+            w = _f64(weights)
+            if w.ndim != 1:
+                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            if n > 1 and w.shape[0] != n:
+                raise ValueError(
+                    "Expected `weights` to have number of values equal to number of input "
+                    f"vectors, got {w.shape[0]} values and {n} vectors."
+                )
+            if np.any(w < 0):
+                raise ValueError("`weights` may not contain negative values")
+            if n == 1 and w.shape[0] != 1:
+                w = w[:1]
+        n_inf = 1 if n == 1 else int(np.sum(w == np.inf))
+        if n_inf > 1:
+            raise ValueError("Only one infinite weight is allowed")
+        if n_inf == 1 and return_sensitivity:
+            raise ValueError(
+                "Cannot return sensitivity matrix with an infinite weight or one vector pair"
+            )
+        if n_inf == 1:
+            idx = 0 if n == 1 else int(np.argmax(w == np.inf))
+            if np.linalg.norm(a2[idx]) == 0 or np.linalg.norm(b2[idx]) == 0:
+                raise ValueError("Cannot align zero length primary vectors")
+        if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
+            q = np.full(4, np.nan)
+            res = (cls._raw(q), np.nan)
+            return res + (np.full((3, 3), np.nan),) if return_sensitivity else res
+        q, rssd, sens = _putar.align_vectors(_c(a2), _c(b2), _c(w))
+        rot = cls._raw(q)
+        if return_sensitivity:
+            return rot, float(rssd), sens
+        return rot, float(rssd)
+
+    @classmethod
+    def create_group(cls, group, axis="Z"):
+        """The rotation group 'I', 'O', 'T', 'Dn' or 'Cn' (n ≥ 1) about ``axis``."""
+        from ._groups import create_group
+
+        return create_group(cls, group, axis=axis)
+
+    # ----------------------------------------------------------------- conversions
+    def as_quat(self, canonical=False, *, scalar_first=False):
+        """Quaternions (x, y, z, w; or w, x, y, z with ``scalar_first``), shape ``(4,)`` or
+        ``(..., 4)``. ``canonical=True`` picks w ≥ 0 (first non-zero of x, y, z positive
+        when w = 0)."""
+        if canonical or scalar_first:
+            q = _putar.as_quat(self._quat, bool(canonical), bool(scalar_first))
+        else:
+            q = self._quat.copy()
+        return self._out(q)
+
+    def as_matrix(self):
+        """Rotation matrices, shape ``(3, 3)`` or ``(..., 3, 3)``."""
+        return self._out(_putar.as_matrix(self._quat))
+
+    def as_rotvec(self, degrees=False):
+        """Rotation vectors (unit axis × angle, angle in [0, π])."""
+        return self._out(_putar.as_rotvec(self._quat, 180 / math.pi if degrees else 1.0))
+
+    def as_mrp(self):
+        """Modified Rodrigues parameters (|p| ≤ 1)."""
+        return self._out(_putar.as_mrp(self._quat))
+
+    def as_euler(self, seq, degrees=False, *, suppress_warnings=False):
+        """Euler angles in the 3-letter sequence ``seq`` (scipy's ranges: first and third in
+        [−π, π], middle in [−π/2, π/2] or [0, π]). At gimbal lock the third angle is set to
+        zero and a UserWarning is issued unless ``suppress_warnings``."""
+        _check_seq(seq, exact=True)
+        e, lock = _putar.as_euler(self._quat, seq, 180 / math.pi if degrees else 1.0)
+        if lock and not suppress_warnings:
+            warnings.warn(_GIMBAL_MSG, UserWarning, stacklevel=2)
+        return self._out(e)
+
+    def as_davenport(self, axes, order, degrees=False, *, suppress_warnings=False):
+        """Davenport angles about three axes (axis 1 ⊥ axis 2 ⊥ axis 3)."""
+        from ._davenport import as_davenport
+
+        return as_davenport(self, axes, order, degrees, suppress_warnings)
+
+    # ----------------------------------------------------------------- operations
+    def apply(self, vectors, inverse=False):
+        """Rotate vectors ``(3,)`` or ``(..., 3)`` (broadcast against the rotation shape);
+        ``inverse=True`` applies the inverse rotation."""
+        v = _f64(vectors)
+        single_vector = v.ndim == 1
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+        if single_vector:
+            v = v[None, :]
+        qs = self._quat.shape[:-1]
+        vs = v.shape[:-1]
+        if qs == vs or qs == (1,) or vs == (1,) and len(qs) == 1:
+            out_lead = vs if qs == (1,) else qs
+            qa, va = self._quat, v
+        else:
+            try:
+                out_lead = np.broadcast_shapes(qs, vs)
+            except ValueError:
+                raise ValueError(
+                    f"Cannot broadcast {qs} rotations to {vs} vectors."
+                ) from None
+            qa = np.broadcast_to(self._quat, out_lead + (4,))
+            va = np.broadcast_to(v, out_lead + (3,))
+        qa = qa if qa.shape[:-1] in ((1,), out_lead) and qa.flags.c_contiguous else _c(qa)
+        va = va if va.shape[:-1] in ((1,), out_lead) and va.flags.c_contiguous else _c(va)
+        if not va.flags.c_contiguous or va.dtype != np.float64:
+            va = _c(va)
+        r = _putar.apply(qa, va, bool(inverse), list(out_lead) + [3])
+        if self._single and single_vector:
+            return r[0]
+        return r
+
+    def __mul__(self, other):
+        """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        s1, s2 = self._quat.shape, other._quat.shape
+        if s1 == s2 or s1[:-1] == (1,) or s2[:-1] == (1,):
+            q = _putar.compose(self._quat, other._quat)
+        else:
+            if not _broadcastable(s1, s2):
+                raise ValueError(
+                    f"Cannot broadcast {s1[:-1]} rotations in first to {s2[:-1]} rotations "
+                    "in second object."
+                )
+            sh = np.broadcast_shapes(s1, s2)
+            q = _putar.compose(_c(np.broadcast_to(self._quat, sh)), _c(np.broadcast_to(other._quat, sh)))
+        return type(self)._raw(q, self._single and other._single)
+
+    def __pow__(self, n, modulus=None):
+        """Rotation about the same axis by ``n`` times the angle (angle taken in [0, π])."""
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        if isinstance(n, np.ndarray) or (hasattr(n, "shape") and hasattr(n, "dtype")):
+            n = np.asarray(n)
+            if n.shape == (1,):
+                n = n[0]
+            elif n.ndim != 0:
+                raise ValueError("Array exponent must be a scalar")
+        n = float(n)
+        if n == 0:
+            q = np.zeros_like(self._quat)
+            q[..., 3] = 1
+        elif n == -1:
+            q = _putar.inv(self._quat)
+        elif n == 1:
+            q = self._quat.copy()
+        else:
+            q = _putar.power(self._quat, n)
+        return type(self)._raw(q, self._single)
+
+    def inv(self):
+        """The inverse rotations."""
+        return type(self)._raw(_putar.inv(self._quat), self._single)
+
+    def magnitude(self):
+        """Rotation angles in radians, in [0, π]."""
+        m = _putar.magnitude(self._quat)
+        return m[0] if self._single else m
+
+    def approx_equal(self, other, atol=None, degrees=False):
+        """Whether each rotation is within ``atol`` (default 1e-8 rad) of ``other``."""
+        if atol is None:
+            if degrees:
+                warnings.warn(
+                    "atol must be set to use the degrees flag, defaulting to 1e-8 radians.",
+                    stacklevel=2,
+                )
+            atol = 1e-8
+        elif degrees:
+            atol = np.deg2rad(atol)
+        s1, s2 = self._quat.shape, other._quat.shape
+        if not _broadcastable(s1, s2):
+            raise ValueError(
+                f"Expected broadcastable shapes in both rotations, got {s1[:-1]} "
+                f"rotations in first and {s2[:-1]} rotations in second object."
+            )
+        sh = np.broadcast_shapes(s1, s2)
+        a = self._quat if s1 == sh or s1[:-1] == (1,) else _c(np.broadcast_to(self._quat, sh))
+        b = other._quat if s2 == sh or s2[:-1] == (1,) else _c(np.broadcast_to(other._quat, sh))
+        ang = _putar.angle_between(a, b, list(sh[:-1]))
+        res = ang < atol
+        if self._single and other._single:
+            return res[0]
+        return res
+
+    def mean(self, weights=None, axis=None):
+        """Markley's weighted mean rotation (dominant eigenvector of Σ wᵢ qᵢ qᵢᵀ), reduced
+        over ``axis`` (None: all axes)."""
+        quat = self._quat
+        if quat.shape[0] == 0 and quat.ndim == 2:
+            raise ValueError("Mean of an empty rotation set is undefined.")
+        if quat.size == 0:
+            raise ValueError("Mean of an empty rotation set is undefined.")
+        nd = quat.ndim - 1
+        all_axes = tuple(range(nd))
+        if axis is None:
+            axis = all_axes
+        elif isinstance(axis, (int, np.integer)) and not isinstance(axis, bool):
+            axis = (int(axis),)
+        if not isinstance(axis, tuple):
+            raise ValueError("`axis` must be None, int, or tuple of ints.")
+        if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
+            raise ValueError(
+                f"axis {axis} is out of bounds for rotation with shape {quat.shape[:-1]}."
+            )
+        axis = tuple(sorted(set(x % nd for x in axis)))
+        if weights is None:
+            w = np.ones(quat.shape[:-1])
+        else:
+            w = _f64(weights)
+            if np.any(w < 0):
+                raise ValueError("`weights` must be non-negative.")
+            if not _broadcastable(quat.shape[:-1], w.shape):
+                raise ValueError(
+                    "Expected `weights` to be broadcastable to rotation shape, got shape "
+                    f"{w.shape} for {quat.shape[:-1]} rotations."
+                )
+            w = np.broadcast_to(w, quat.shape[:-1])
+        keep = tuple(i for i in all_axes if i not in axis)
+        order = keep + axis
+        qm = np.transpose(quat, order + (nd,))
+        wm = np.transpose(w, order)
+        keep_shape = qm.shape[: len(keep)]
+        g = int(np.prod(keep_shape)) if keep_shape else 1
+        qm = _c(qm.reshape(g, -1, 4))
+        wm = _c(wm.reshape(g, -1))
+        res = _putar.mean(qm, wm).reshape(keep_shape + (4,))
+        return type(self)._raw(res)
+
+    def reduce(self, left=None, right=None, return_indices=False):
+        """Reduce each rotation by the groups ``left``/``right`` to its smallest-magnitude
+        equivalent r' = l * r * rt."""
+        from ._groups import reduce
+
+        return reduce(self, left, right, return_indices)
+
+    # ----------------------------------------------------------------- container protocol
+    @property
+    def single(self):
+        """Whether this object holds a single rotation."""
+        return self._single
+
+    @property
+    def shape(self):
+        """Leading shape of the rotation array (``()`` for a single rotation)."""
+        return () if self._single else self._quat.shape[:-1]
+
+    def __len__(self):
+        if self._single:
+            raise TypeError("Single rotation has no len().")
+        return self._quat.shape[0]
+
+    def __bool__(self):
+        return True
+
+    def __getitem__(self, indexer):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and self._quat.shape[0] == 0:
+            raise IndexError("cannot do a non-empty take from an empty axes.")
+        q = self._quat[indexer]
+        if q.ndim == 1:
+            return type(self)._raw(q.copy(), True)
+        return type(self)._raw(np.array(q, copy=True), False)
+
+    def __setitem__(self, indexer, value):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        q = self._quat.copy()
+        q[indexer] = value.as_quat()
+        self._quat = q
+
+    def __iter__(self):
+        if self._single:
+            raise TypeError("Single rotation is not iterable.")
+        for i in range(self._quat.shape[0]):
+            yield self[i]
+
+    def __getstate__(self):
+        return (self._quat, self._single)
+
+    def __setstate__(self, state):
+        quat, single = state
+        self._quat = np.array(quat, dtype=np.float64, copy=True)
+        self._single = single
+
+    def __reduce__(self):
+        return (_rebuild, (type(self), self._quat, self._single))
+
+    def __copy__(self):
+        return type(self)._raw(self._quat.copy(), self._single)
+
+    def __deepcopy__(self, memo):
+        return type(self)._raw(self._quat.copy(), self._single)
+
+    def __repr__(self):
+        m = f"{self.as_matrix()!r}".splitlines()
+        m[1:] = [" " * 21 + line for line in m[1:]]
+        return "Rotation.from_matrix(" + "\n".join(m) + ")"
+
+
+def _rebuild(cls, quat, single):
+    return cls._raw(np.array(quat, dtype=np.float64, copy=True), single)
+
+
+class Slerp:
+    """Spherical linear interpolation of rotations at strictly increasing ``times``
+    (scipy-compatible ``scipy.spatial.transform.Slerp``)."""
+
+    def __init__(self, times, rotations):
+        if not isinstance(rotations, Rotation):
+            raise TypeError("`rotations` must be a `Rotation` instance.")
+        if rotations.single or len(rotations) <= 1:
+            raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+        q = rotations._quat
+        if q.ndim > 2:
+            raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+        times = _f64(times)
+        if times.ndim != 1:
+            raise ValueError(
+                "Expected times to be specified in a 1 dimensional array, got "
+                f"{times.ndim} dimensions."
+            )
+        if times.shape[0] != len(rotations):
+            raise ValueError(
+                "Expected number of rotations to be equal to number of timestamps given, "
+                f"got {len(rotations)} rotations and {times.shape[0]} timestamps."
+            )
+        self.times = times
+        self.timedelta = np.diff(times)
+        if np.any(self.timedelta <= 0):
+            raise ValueError("Times must be in strictly increasing order.")
+        self._keys = _c(q)
+        self._times = _c(times)
+        self.rotations = rotations[:-1]
+        self.rotvecs = (self.rotations.inv() * rotations[1:]).as_rotvec()
+
+    def __call__(self, times):
+        """Interpolated rotations at ``times`` (scalar → single rotation; 1-d array)."""
+        t = _f64(times)
+        if t.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = t.ndim == 0
+        t = np.atleast_1d(t)
+        t0, t1 = self.times[0], self.times[-1]
+        if t.size and (not (t.min() >= t0) or not (t.max() <= t1)):
+            raise ValueError(
+                f"Interpolation times must be within the range [{t0}, {t1}], both inclusive."
+            )
+        q = _putar.slerp(self._keys, self._times, _c(t))
+        if single:
+            return Rotation._raw(q[0], True)
+        return Rotation._raw(q, False)

@@ -1,0 +1,581 @@
+//! `putar._putar`: the compiled kernels behind the Python package `putar`.
+//!
+//! Every function takes C-contiguous float64 numpy arrays whose last axis holds one item
+//! (4 quaternion components x, y, z, w; 3 vector components; 9 matrix entries), loops over the
+//! items with the GIL released (splitting large batches over the cores) and calls the core crate
+//! `putar` for the math. Shapes, broadcasting rules and scipy's error messages live in the Python
+//! layer (`python/putar/__init__.py`); this file only checks what it needs to stay memory-safe.
+
+use numpy::ndarray::IxDyn;
+use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use putar::{DMat3, DQuat, DVec3, EulerSeq};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// Below this many items a batch runs on the calling thread.
+const PAR_THRESHOLD: usize = 1 << 15;
+
+type Arr<'py> = PyReadonlyArrayDyn<'py, f64>;
+type Out<'py> = Bound<'py, PyArrayDyn<f64>>;
+
+fn data<'a>(a: &'a Arr<'_>, width: usize, what: &str) -> PyResult<&'a [f64]> {
+    let s = a.as_slice().map_err(|_| PyValueError::new_err(format!("{what}: array must be C-contiguous")))?;
+    if s.len() % width != 0 {
+        return Err(PyValueError::new_err(format!("{what}: last dimension must be {width}")));
+    }
+    Ok(s)
+}
+
+fn lead_shape(a: &Arr<'_>) -> Vec<usize> {
+    let sh = a.shape();
+    sh[..sh.len().saturating_sub(1)].to_vec()
+}
+
+fn new_out<'py>(py: Python<'py>, shape: &[usize]) -> Out<'py> {
+    PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false)
+}
+
+fn threads_for(n: usize) -> usize {
+    if n < PAR_THRESHOLD {
+        1
+    } else {
+        std::thread::available_parallelism().map_or(1, |p| p.get()).min(8)
+    }
+}
+
+/// Runs `f(i, out_item)` for every item, splitting over threads for large batches.
+fn for_each_out<const O: usize, F>(out: &mut [f64], f: F)
+where
+    F: Fn(usize, &mut [f64; O]) + Sync,
+{
+    let n = out.len() / O;
+    let t = threads_for(n);
+    let run = |start: usize, chunk: &mut [f64]| {
+        for (k, o) in chunk.chunks_exact_mut(O).enumerate() {
+            f(start + k, o.try_into().expect("chunk of width O"));
+        }
+    };
+    if t <= 1 {
+        run(0, out);
+        return;
+    }
+    let per = n.div_ceil(t);
+    std::thread::scope(|s| {
+        for (c, chunk) in out.chunks_mut(per * O).enumerate() {
+            let run = &run;
+            s.spawn(move || run(c * per, chunk));
+        }
+    });
+}
+
+#[inline(always)]
+fn quat_at(s: &[f64], i: usize) -> DQuat {
+    DQuat::from_xyzw(s[4 * i], s[4 * i + 1], s[4 * i + 2], s[4 * i + 3])
+}
+
+#[inline(always)]
+fn vec_at(s: &[f64], i: usize) -> DVec3 {
+    DVec3::new(s[3 * i], s[3 * i + 1], s[3 * i + 2])
+}
+
+#[inline(always)]
+fn mat_at(s: &[f64], i: usize) -> DMat3 {
+    let m = &s[9 * i..9 * i + 9];
+    DMat3::from_rows([[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]])
+}
+
+#[inline(always)]
+fn put_quat(o: &mut [f64; 4], q: DQuat) {
+    *o = q.to_array();
+}
+
+#[inline(always)]
+fn put_vec(o: &mut [f64; 3], v: DVec3) {
+    *o = v.to_array();
+}
+
+fn with_tail(lead: &[usize], tail: &[usize]) -> Vec<usize> {
+    let mut s = lead.to_vec();
+    s.extend_from_slice(tail);
+    s
+}
+
+/// Normalizes quaternions (x, y, z, w; or w, x, y, z with `scalar_first`) to unit length.
+/// Raises ValueError("Found zero norm quaternions in `quat`.") for zero or NaN norms.
+#[pyfunction]
+#[pyo3(signature = (quat, scalar_first=false, normalize=true))]
+fn from_quat<'py>(py: Python<'py>, quat: Arr<'py>, scalar_first: bool, normalize: bool) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, quat.shape());
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let bad = std::sync::atomic::AtomicBool::new(false);
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let mut v = quat_at(q, i);
+            if scalar_first {
+                v = DQuat::from_xyzw(v.y, v.z, v.w, v.x);
+            }
+            if normalize {
+                let n = v.length();
+                if !(n > 0.0) {
+                    bad.store(true, std::sync::atomic::Ordering::Relaxed);
+                }
+                v = v / n;
+            }
+            put_quat(o, v);
+        })
+    });
+    drop(w);
+    if bad.into_inner() {
+        return Err(PyValueError::new_err("Found zero norm quaternions in `quat`."));
+    }
+    Ok(out)
+}
+
+/// Quaternions, optionally canonical (w ≥ 0, first non-zero of x, y, z positive when w = 0)
+/// and/or scalar-first.
+#[pyfunction]
+fn as_quat<'py>(py: Python<'py>, quat: Arr<'py>, canonical: bool, scalar_first: bool) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, quat.shape());
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let mut v = quat_at(q, i);
+            if canonical {
+                v = v.canonical();
+            }
+            *o = if scalar_first { v.to_wxyz_array() } else { v.to_array() };
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Rotation matrices (…, 3, 3) of unit quaternions (…, 4).
+#[pyfunction]
+fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, &with_tail(&lead_shape(&quat), &[3, 3]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<9, _>(o, |i, o| {
+            let r = quat_at(q, i).to_mat3().to_rows();
+            *o = [r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]];
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Quaternions of matrices (…, 3, 3). Returns (quats, first index with det ≤ 0 or −1, first
+/// index with non-finite entries or −1). Matrices that are orthogonal to scipy's tolerance
+/// (M Mᵀ ≈ I with rtol 1e-5, atol 1e-12) use the exact Shepperd conversion, others the nearest
+/// rotation (orthogonal polar factor); `assume_valid` skips the checks.
+#[pyfunction]
+fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> PyResult<(Out<'py>, i64, i64)> {
+    let m = data(&matrix, 9, "matrix")?;
+    let sh = matrix.shape();
+    if sh.len() < 2 || sh[sh.len() - 1] != 3 || sh[sh.len() - 2] != 3 {
+        return Err(PyValueError::new_err("matrix: expected shape (..., 3, 3)"));
+    }
+    let lead = &sh[..sh.len() - 2];
+    let n = m.len() / 9;
+    let out = new_out(py, &with_tail(lead, &[4]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let bad_det = std::sync::atomic::AtomicI64::new(i64::MAX);
+    let bad_fin = std::sync::atomic::AtomicI64::new(i64::MAX);
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let mat = mat_at(m, i);
+            if assume_valid {
+                put_quat(o, DQuat::from_mat3(&mat).normalize());
+                return;
+            }
+            if !mat.is_finite() {
+                bad_fin.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
+                put_quat(o, DQuat::NAN);
+                return;
+            }
+            let det = mat.determinant();
+            if det <= 0.0 {
+                bad_det.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
+                put_quat(o, DQuat::NAN);
+                return;
+            }
+            let g = mat * mat.transpose();
+            let mut ortho = true;
+            for r in 0..3 {
+                for c in 0..3 {
+                    let e = if r == c { 1.0 } else { 0.0 };
+                    if !((g.get(r, c) - e).abs() <= 1e-12 + 1e-5 * e) {
+                        ortho = false;
+                    }
+                }
+            }
+            let q = if ortho {
+                DQuat::from_mat3(&mat).normalize()
+            } else {
+                DQuat::from_mat3_nearest(&mat).unwrap_or(DQuat::NAN)
+            };
+            put_quat(o, q);
+        })
+    });
+    drop(w);
+    let f = |a: std::sync::atomic::AtomicI64| {
+        let v = a.into_inner();
+        if v == i64::MAX {
+            -1
+        } else {
+            v
+        }
+    };
+    let _ = n;
+    Ok((out, f(bad_det), f(bad_fin)))
+}
+
+/// Rotation vectors (…, 3) → quaternions; `scale` multiplies first (π/180 for degrees).
+#[pyfunction]
+fn from_rotvec<'py>(py: Python<'py>, rotvec: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
+    let v = data(&rotvec, 3, "rotvec")?;
+    let out = new_out(py, &with_tail(&lead_shape(&rotvec), &[4]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| put_quat(o, DQuat::from_rotation_vector(vec_at(v, i) * scale)))
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Quaternions → rotation vectors (angle in [0, π]), times `scale`.
+#[pyfunction]
+fn as_rotvec<'py>(py: Python<'py>, quat: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, quat_at(q, i).to_rotation_vector() * scale)));
+    drop(w);
+    Ok(out)
+}
+
+/// Modified Rodrigues parameters (…, 3) → quaternions.
+#[pyfunction]
+fn from_mrp<'py>(py: Python<'py>, mrp: Arr<'py>) -> PyResult<Out<'py>> {
+    let v = data(&mrp, 3, "mrp")?;
+    let out = new_out(py, &with_tail(&lead_shape(&mrp), &[4]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<4, _>(o, |i, o| put_quat(o, DQuat::from_mrp(vec_at(v, i)))));
+    drop(w);
+    Ok(out)
+}
+
+/// Quaternions → modified Rodrigues parameters (|p| ≤ 1).
+#[pyfunction]
+fn as_mrp<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, quat_at(q, i).to_mrp())));
+    drop(w);
+    Ok(out)
+}
+
+fn parse_seq(seq: &str) -> PyResult<EulerSeq> {
+    seq.parse::<EulerSeq>().map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// Euler angles (…, 3) in the 3-letter sequence `seq` → quaternions; `scale` multiplies first.
+#[pyfunction]
+fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
+    let s = parse_seq(seq)?;
+    let a = data(&angles, 3, "angles")?;
+    let out = new_out(py, &with_tail(&lead_shape(&angles), &[4]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            put_quat(o, DQuat::from_euler(s, [a[3 * i] * scale, a[3 * i + 1] * scale, a[3 * i + 2] * scale]))
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Quaternions → Euler angles (…, 3) times `scale`, and whether any was in gimbal lock.
+#[pyfunction]
+fn as_euler<'py>(py: Python<'py>, quat: Arr<'py>, seq: &str, scale: f64) -> PyResult<(Out<'py>, bool)> {
+    let s = parse_seq(seq)?;
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let lock = std::sync::atomic::AtomicBool::new(false);
+    py.allow_threads(|| {
+        for_each_out::<3, _>(o, |i, o| {
+            let (a, l) = quat_at(q, i).to_euler(s);
+            if l {
+                lock.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
+            *o = [a[0] * scale, a[1] * scale, a[2] * scale];
+        })
+    });
+    drop(w);
+    Ok((out, lock.into_inner()))
+}
+
+/// Hamilton products p * q (normalized), items broadcast: each of p, q has 1 or n items.
+#[pyfunction]
+fn compose<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>> {
+    let a = data(&p, 4, "p")?;
+    let b = data(&q, 4, "q")?;
+    let (na, nb) = (a.len() / 4, b.len() / 4);
+    let n = if na == 1 { nb } else { na };
+    if !(na == nb || na == 1 || nb == 1) {
+        return Err(PyValueError::new_err("compose: item counts do not broadcast"));
+    }
+    let shape = if na >= nb { p.shape().to_vec() } else { q.shape().to_vec() };
+    let out = new_out(py, &shape);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let _ = n;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let x = quat_at(a, if na == 1 { 0 } else { i });
+            let y = quat_at(b, if nb == 1 { 0 } else { i });
+            put_quat(o, (x * y).normalize())
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Rotates vectors: q (1 or n items) applied to v (1 or n items); `inverse` applies q⁻¹.
+/// `out_shape` is the broadcast shape (…, 3) chosen by the caller.
+#[pyfunction]
+fn apply<'py>(
+    py: Python<'py>,
+    quat: Arr<'py>,
+    vectors: Arr<'py>,
+    inverse: bool,
+    out_shape: Vec<usize>,
+) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let v = data(&vectors, 3, "vectors")?;
+    let (nq, nv) = (q.len() / 4, v.len() / 3);
+    let n: usize = out_shape.iter().product::<usize>() / 3;
+    if !((nq == n || nq == 1) && (nv == n || nv == 1)) {
+        return Err(PyValueError::new_err("apply: item counts do not broadcast"));
+    }
+    let out = new_out(py, &out_shape);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<3, _>(o, |i, o| {
+            let r = quat_at(q, if nq == 1 { 0 } else { i });
+            let x = vec_at(v, if nv == 1 { 0 } else { i });
+            put_vec(o, if inverse { r.inverse_rotate(x) } else { r.rotate(x) })
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Inverse rotations (conjugates of unit quaternions).
+#[pyfunction]
+fn inv<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, quat.shape());
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<4, _>(o, |i, o| put_quat(o, quat_at(q, i).conjugate())));
+    drop(w);
+    Ok(out)
+}
+
+/// Rotation angles in [0, π].
+#[pyfunction]
+fn magnitude<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, &lead_shape(&quat));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<1, _>(o, |i, o| o[0] = quat_at(q, i).angle()));
+    drop(w);
+    Ok(out)
+}
+
+/// Angles of p⁻¹ q... for approx_equal: the angle between each pair (broadcast 1 or n).
+#[pyfunction]
+fn angle_between<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>, out_shape: Vec<usize>) -> PyResult<Out<'py>> {
+    let a = data(&p, 4, "p")?;
+    let b = data(&q, 4, "q")?;
+    let (na, nb) = (a.len() / 4, b.len() / 4);
+    let n: usize = out_shape.iter().product();
+    if !((na == n || na == 1) && (nb == n || nb == 1)) {
+        return Err(PyValueError::new_err("angle_between: item counts do not broadcast"));
+    }
+    let out = new_out(py, &out_shape);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<1, _>(o, |i, o| {
+            let x = quat_at(a, if na == 1 { 0 } else { i });
+            let y = quat_at(b, if nb == 1 { 0 } else { i });
+            o[0] = (y * x.conjugate()).angle()
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Powers: the rotation about the same axis by n times the angle (angle taken in [0, π]).
+#[pyfunction]
+fn power<'py>(py: Python<'py>, quat: Arr<'py>, n: f64) -> PyResult<Out<'py>> {
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, quat.shape());
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            put_quat(o, DQuat::from_rotation_vector(quat_at(q, i).to_rotation_vector() * n))
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Slerp through key rotations at strictly increasing `times`, evaluated at `t` (all inside
+/// [times[0], times[-1]]; checked by the caller). Segment i uses keys i, i+1 with the relative
+/// rotation's rotation vector scaled by the fraction, as scipy does.
+#[pyfunction]
+fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
+    let k = data(&keys, 4, "keys")?;
+    let tk = data(&times, 1, "times")?;
+    let tt = data(&t, 1, "t")?;
+    let nk = k.len() / 4;
+    if tk.len() != nk || nk < 2 {
+        return Err(PyValueError::new_err("slerp: need at least 2 keys, one time per key"));
+    }
+    let deltas: Vec<DVec3> =
+        (0..nk - 1).map(|i| (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_rotation_vector()).collect();
+    let out = new_out(py, &[tt.len(), 4]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let x = tt[i];
+            // index of the segment: last i with times[i] <= x, clamped to a valid segment.
+            let seg = if nk == 2 {
+                0
+            } else {
+                let p = tk.partition_point(|&v| v < x);
+                p.saturating_sub(1).min(nk - 2)
+            };
+            let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
+            let q = quat_at(k, seg) * DQuat::from_rotation_vector(deltas[seg] * alpha);
+            put_quat(o, q.normalize())
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Markley means of groups: quats (g, m, 4) and weights (g, m) → (g, 4).
+#[pyfunction]
+fn mean<'py>(py: Python<'py>, quats: Arr<'py>, weights: Arr<'py>) -> PyResult<Out<'py>> {
+    let q = data(&quats, 4, "quats")?;
+    let w = data(&weights, 1, "weights")?;
+    let sh = quats.shape();
+    if sh.len() != 3 || weights.shape() != &sh[..2] {
+        return Err(PyValueError::new_err("mean: expected quats (g, m, 4) and weights (g, m)"));
+    }
+    let (g, m) = (sh[0], sh[1]);
+    let out = new_out(py, &[g, 4]);
+    let mut wr = out.readwrite();
+    let o = wr.as_slice_mut()?;
+    let err = std::sync::Mutex::new(None::<String>);
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let qs: Vec<DQuat> = (0..m).map(|j| quat_at(q, i * m + j)).collect();
+            match putar::markley_mean(&qs, Some(&w[i * m..(i + 1) * m])) {
+                Ok(r) => put_quat(o, r),
+                Err(e) => {
+                    *err.lock().unwrap_or_else(|p| p.into_inner()) = Some(e.to_string());
+                    put_quat(o, DQuat::NAN)
+                }
+            }
+        })
+    });
+    drop(wr);
+    if let Some(e) = err.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(PyValueError::new_err(e));
+    }
+    Ok(out)
+}
+
+/// Wahba fit: a, b (n, 3), weights (n,) → (quat (4,), rssd, sensitivity (3, 3) or None).
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+fn align_vectors<'py>(
+    py: Python<'py>,
+    a: Arr<'py>,
+    b: Arr<'py>,
+    weights: Arr<'py>,
+) -> PyResult<(Out<'py>, f64, Option<Out<'py>>)> {
+    let av = data(&a, 3, "a")?;
+    let bv = data(&b, 3, "b")?;
+    let w = data(&weights, 1, "weights")?;
+    let n = av.len() / 3;
+    let aa: Vec<DVec3> = (0..n).map(|i| vec_at(av, i)).collect();
+    let bb: Vec<DVec3> = (0..bv.len() / 3).map(|i| vec_at(bv, i)).collect();
+    let fit = py
+        .allow_threads(|| putar::align_vectors(&aa, &bb, Some(w)))
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let q = new_out(py, &[4]);
+    q.readwrite().as_slice_mut()?.copy_from_slice(&fit.rotation.to_array());
+    let sens = match fit.sensitivity {
+        Some(m) => {
+            let s = new_out(py, &[3, 3]);
+            let r = m.to_rows();
+            s.readwrite().as_slice_mut()?.copy_from_slice(&[
+                r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+            ]);
+            Some(s)
+        }
+        None => None,
+    };
+    Ok((q, fit.rssd, sens))
+}
+
+/// The compiled half of the `putar` Python package.
+#[pymodule]
+fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(from_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(as_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(as_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(from_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(as_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(from_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(as_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(as_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(compose, m)?)?;
+    m.add_function(wrap_pyfunction!(apply, m)?)?;
+    m.add_function(wrap_pyfunction!(inv, m)?)?;
+    m.add_function(wrap_pyfunction!(magnitude, m)?)?;
+    m.add_function(wrap_pyfunction!(angle_between, m)?)?;
+    m.add_function(wrap_pyfunction!(power, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp, m)?)?;
+    m.add_function(wrap_pyfunction!(mean, m)?)?;
+    m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    Ok(())
+}
