@@ -79,7 +79,7 @@ pub mod frame {
 pub enum Swing {
     /// putar's camera: damped slerp along the shortest arc (the paper's figure 3.1).
     Slerp,
-    /// Yaw and pitch damped independently as plain numbers, the naive way.
+    /// Yaw, pitch and roll damped independently as plain numbers, the naive way.
     NaiveEuler,
 }
 
@@ -99,8 +99,8 @@ pub struct Demo {
     heading: Quat,
     move_input: (f32, f32),
     swing: Swing,
-    /// Yaw and pitch of the displayed orientation in naive Euler mode.
-    euler_angles: (f32, f32),
+    /// Yaw, pitch and roll of the displayed orientation in naive Euler mode.
+    euler_angles: (f32, f32, f32),
     /// Where the current naive Euler swing started, and the desired (yaw, pitch) it aims at.
     euler_start: Quat,
     euler_aim: (f32, f32),
@@ -138,7 +138,7 @@ impl Demo {
             heading: Quat::look_rotation(-Vec3::Z, Vec3::Y),
             move_input: (0.0, 0.0),
             swing: Swing::Slerp,
-            euler_angles: (0.0, START_PITCH),
+            euler_angles: (0.0, START_PITCH, 0.0),
             euler_start: camera.orientation(),
             euler_aim: (0.0, START_PITCH),
             viewport: (1280.0, 720.0),
@@ -198,7 +198,9 @@ impl Demo {
     }
 
     /// Switches between putar's slerp swing and the naive Euler-angle swing. The camera keeps
-    /// its current orientation and aim, only the way it turns changes.
+    /// its aim and its current orientation, only the way it turns changes; the one exception is
+    /// leaving a naive swing caught mid-way with some roll left: putar's camera has no roll, so
+    /// that roll is dropped.
     ///
     /// ```
     /// use putar_wasm::demo::{Demo, Swing};
@@ -213,15 +215,15 @@ impl Demo {
         let shown = self.camera_orientation();
         match swing {
             Swing::NaiveEuler => {
-                let (yaw, pitch, _roll) = quat_to_yaw_pitch_roll(shown);
-                self.euler_angles = (yaw, pitch);
+                self.euler_angles = quat_to_yaw_pitch_roll(shown);
                 self.euler_start = shown;
                 self.euler_aim = (self.camera.yaw(), self.camera.pitch());
             }
             Swing::Slerp => {
                 // Restart putar's camera at the orientation shown, still aiming where it aimed.
                 let (yaw, pitch) = (self.camera.yaw(), self.camera.pitch());
-                let (shown_yaw, shown_pitch, _) = quat_to_yaw_pitch_roll(shown);
+                // (The camera has no roll: a naive swing caught mid-way with roll left loses it.)
+                let (shown_yaw, shown_pitch, _roll) = quat_to_yaw_pitch_roll(shown);
                 self.camera.set_yaw_pitch(shown_yaw, shown_pitch);
                 self.camera.snap();
                 self.camera.set_yaw_pitch(yaw, pitch);
@@ -304,8 +306,9 @@ impl Demo {
                 self.sync_euler_aim();
                 let aim = self.euler_aim;
                 let f = damp_factor(self.camera.half_life(), dt);
-                let (y, p) = self.euler_angles;
-                self.euler_angles = (y + (aim.0 - y) * f, p + (aim.1 - p) * f);
+                // Each angle on its own, towards the aim (roll towards 0), the naive way.
+                let (y, p, r) = self.euler_angles;
+                self.euler_angles = (y + (aim.0 - y) * f, p + (aim.1 - p) * f, r - r * f);
                 // Keep putar's camera in step too, so switching back is seamless.
                 self.camera.update(dt);
             }
@@ -348,7 +351,7 @@ impl Demo {
     }
 
     fn euler_orientation(&self) -> Quat {
-        yaw_pitch_roll_to_quat(self.euler_angles.0, self.euler_angles.1, 0.0)
+        yaw_pitch_roll_to_quat(self.euler_angles.0, self.euler_angles.1, self.euler_angles.2)
     }
 
     /// The orientation shown (camera-local → world; the camera looks down its local −Z).
