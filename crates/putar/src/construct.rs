@@ -230,7 +230,12 @@ impl<T: Real> Quaternion<T> {
         if angle == T::ZERO {
             return target;
         }
-        let t = (max_angle / angle).min(T::ONE).max((angle - T::PI) / angle);
+        let t = max_angle / angle;
+        if t.is_nan() {
+            // NaN in self, target or max_angle: min/max below would drop it and return target.
+            return Self::NAN;
+        }
+        let t = t.min(T::ONE).max((angle - T::PI) / angle);
         if t == T::ONE {
             return target;
         }
