@@ -122,6 +122,10 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub fn to_axis_angle(self) -> (Vector3<T>, T) {
         let q = if self.w < T::ZERO { -self } else { self };
+        // Axis and angle do not depend on the norm: scale the largest component to 1 so that
+        // subnormal or huge quaternions keep all their digits.
+        let m = q.max_abs();
+        let q = if m > T::ZERO && m.is_finite() { q / m } else { q };
         let v = q.xyz();
         let n = v.length_scaled();
         if n == T::ZERO {
