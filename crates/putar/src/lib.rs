@@ -34,6 +34,7 @@
 extern crate alloc;
 
 mod axis_angle;
+pub mod batch;
 pub mod camera;
 mod construct;
 pub mod convention;
@@ -41,6 +42,7 @@ mod decompose;
 mod error;
 mod euler;
 mod fit;
+mod homogeneous;
 mod interop;
 mod interp;
 mod mat3;
