@@ -34,7 +34,6 @@
 extern crate alloc;
 
 mod axis_angle;
-pub mod batch;
 pub mod camera;
 mod construct;
 pub mod convention;
