@@ -34,6 +34,7 @@
 extern crate alloc;
 
 mod axis_angle;
+pub mod batch;
 pub mod camera;
 mod construct;
 pub mod convention;

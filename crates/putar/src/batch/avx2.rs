@@ -1,0 +1,403 @@
+//! AVX2 + FMA kernels: 8 lanes of `f32` (`__m256`) and 4 lanes of `f64` (`__m256d`).
+//!
+//! Module invariant: the register methods below use AVX/FMA instructions, so they may only run
+//! on a CPU that has AVX2 and FMA. They are crate-private and only called from the
+//! `#[target_feature(enable = "avx2,fma")]` entry points at the end of this file, which are only
+//! reachable through the tables `F32` / `F64`, which `Batch` hands out only after
+//! `is_x86_feature_detected!("avx2")` and `("fma")` returned true.
+#![allow(unsafe_code)]
+
+use super::lanes::Lanes;
+use super::sse2::{deinterleave3_body, interleave3_body, sh};
+use crate::{Matrix3, Quaternion, Vector3};
+use core::arch::x86_64::*;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Runs AVX intrinsics.
+macro_rules! avx {
+    ($e:expr) => {
+        // SAFETY: module invariant above: only executed on CPUs with AVX2 and FMA, from inside
+        // the target-feature entry points of this module.
+        unsafe { $e }
+    };
+}
+
+/// Eight `f32` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F32x8(__m256);
+/// Four `f64` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F64x4(__m256d);
+
+macro_rules! ops {
+    ($t:ident, $add:ident, $sub:ident, $mul:ident, $div:ident, $xor:ident, $splat:ident, $neg0:expr) => {
+        impl Add for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                $t(avx!($add(self.0, o.0)))
+            }
+        }
+        impl Sub for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                $t(avx!($sub(self.0, o.0)))
+            }
+        }
+        impl Mul for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                $t(avx!($mul(self.0, o.0)))
+            }
+        }
+        impl Div for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: Self) -> Self {
+                $t(avx!($div(self.0, o.0)))
+            }
+        }
+        impl Neg for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                $t(avx!($xor(self.0, $splat($neg0))))
+            }
+        }
+    };
+}
+
+ops!(
+    F32x8,
+    _mm256_add_ps,
+    _mm256_sub_ps,
+    _mm256_mul_ps,
+    _mm256_div_ps,
+    _mm256_xor_ps,
+    _mm256_set1_ps,
+    -0.0f32
+);
+ops!(
+    F64x4,
+    _mm256_add_pd,
+    _mm256_sub_pd,
+    _mm256_mul_pd,
+    _mm256_div_pd,
+    _mm256_xor_pd,
+    _mm256_set1_pd,
+    -0.0f64
+);
+
+/// 4×4 transpose within each 128-bit half (its own inverse).
+#[inline(always)]
+fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
+    avx!({
+        let t0 = _mm256_unpacklo_ps(r0, r1);
+        let t1 = _mm256_unpacklo_ps(r2, r3);
+        let t2 = _mm256_unpackhi_ps(r0, r1);
+        let t3 = _mm256_unpackhi_ps(r2, r3);
+        [
+            _mm256_shuffle_ps::<{ sh(0, 1, 0, 1) }>(t0, t1),
+            _mm256_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t0, t1),
+            _mm256_shuffle_ps::<{ sh(0, 1, 0, 1) }>(t2, t3),
+            _mm256_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t2, t3),
+        ]
+    })
+}
+
+impl Lanes for F32x8 {
+    type S = f32;
+    const N: usize = 8;
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        F32x8(avx!(_mm256_set1_ps(x)))
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        F32x8(avx!(_mm256_fmadd_ps(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x8(avx!(_mm256_sqrt_ps(self.0)))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x8(avx!(_mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0)))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_cmp_ps::<_CMP_LE_OQ>(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_cmp_ps::<_CMP_EQ_OQ>(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_and_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_or_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn xor(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_xor_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn select(m: Self, a: Self, b: Self) -> Self {
+        F32x8(avx!(_mm256_blendv_ps(b.0, a.0, m.0)))
+    }
+    #[inline(always)]
+    fn any(m: Self) -> bool {
+        avx!(_mm256_movemask_ps(m.0)) != 0
+    }
+    #[inline(always)]
+    fn round(self) -> Self {
+        F32x8(avx!(_mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0)))
+    }
+    #[inline(always)]
+    fn load(s: &[f32]) -> Self {
+        assert!(s.len() >= 8);
+        // SAFETY: eight f32 in bounds (asserted); unaligned load; AVX per the module invariant.
+        F32x8(unsafe { _mm256_loadu_ps(s.as_ptr()) })
+    }
+    #[inline(always)]
+    fn load_vec3(v: &[Vector3<f32>]) -> [Self; 3] {
+        assert!(v.len() >= 8);
+        let p = v.as_ptr() as *const f32;
+        // SAFETY: 8 repr(C) vectors are 24 contiguous f32 in bounds (asserted). Low halves get
+        // vectors 0–3 (f32 0..12), high halves vectors 4–7 (f32 12..24). AVX per the invariant.
+        unsafe {
+            let a = _mm256_loadu2_m128(p.add(12), p);
+            let b = _mm256_loadu2_m128(p.add(16), p.add(4));
+            let c = _mm256_loadu2_m128(p.add(20), p.add(8));
+            deinterleave3_body!(_mm256_shuffle_ps, a, b, c).map(F32x8)
+        }
+    }
+    #[inline(always)]
+    fn store_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); AVX per the invariant.
+        unsafe {
+            let [a, b, c] = interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0);
+            _mm256_storeu2_m128(p.add(12), p, a);
+            _mm256_storeu2_m128(p.add(16), p.add(4), b);
+            _mm256_storeu2_m128(p.add(20), p.add(8), c);
+        }
+    }
+    #[inline(always)]
+    fn load_quat(q: &[Quaternion<f32>]) -> [Self; 4] {
+        assert!(q.len() >= 8);
+        let p = q.as_ptr() as *const f32;
+        // SAFETY: 8 repr(C) quaternions are 32 contiguous f32 in bounds (asserted); row k holds
+        // quaternion k (low half) and k + 4 (high half). AVX per the invariant.
+        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(4 * k + 16), p.add(4 * k))) };
+        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+    }
+    #[inline(always)]
+    fn store_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); AVX per the invariant.
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm256_storeu2_m128(p.add(4 * k + 16), p.add(4 * k), *row);
+            }
+        }
+    }
+    #[inline(always)]
+    fn load_mat3(m: &[Matrix3<f32>]) -> [Self; 9] {
+        assert!(m.len() >= 8);
+        let p = m.as_ptr() as *const f32;
+        // SAFETY: matrix k spans f32 9k..9k+9, k < 8, all in bounds (asserted); each 4-wide
+        // load stays inside one matrix. AVX per the invariant.
+        let (lo, hi, c) = unsafe {
+            let lo = [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(9 * (k + 4)), p.add(9 * k)));
+            let hi = [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4)));
+            let l = |k: usize| *p.add(9 * k + 8);
+            let c = _mm256_set_ps(l(7), l(6), l(5), l(4), l(3), l(2), l(1), l(0));
+            (lo, hi, c)
+        };
+        let a = transpose4(lo[0], lo[1], lo[2], lo[3]);
+        let b = transpose4(hi[0], hi[1], hi[2], hi[3]);
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c].map(F32x8)
+    }
+    #[inline(always)]
+    fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
+        assert!(out.len() >= 8);
+        let a = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let b = transpose4(r[4].0, r[5].0, r[6].0, r[7].0);
+        let mut last = [0.0f32; 8];
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: `last` holds 8 f32; matrix k spans f32 9k..9k+9 of the exclusive slice, k < 8
+        // (asserted), and the writes per matrix cover 9k..9k+4, 9k+4..9k+8 and 9k+8. AVX per
+        // the invariant.
+        unsafe {
+            _mm256_storeu_ps(last.as_mut_ptr(), r[8].0);
+            for k in 0..4 {
+                _mm256_storeu2_m128(p.add(9 * (k + 4)), p.add(9 * k), a[k]);
+                _mm256_storeu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4), b[k]);
+            }
+            for (k, &l) in last.iter().enumerate() {
+                *p.add(9 * k + 8) = l;
+            }
+        }
+    }
+}
+
+impl Lanes for F64x4 {
+    type S = f64;
+    const N: usize = 4;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        F64x4(avx!(_mm256_set1_pd(x)))
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        F64x4(avx!(_mm256_fmadd_pd(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x4(avx!(_mm256_sqrt_pd(self.0)))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F64x4(avx!(_mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0)))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_cmp_pd::<_CMP_LT_OQ>(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_cmp_pd::<_CMP_LE_OQ>(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_cmp_pd::<_CMP_EQ_OQ>(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_and_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_or_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn xor(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_xor_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn select(m: Self, a: Self, b: Self) -> Self {
+        F64x4(avx!(_mm256_blendv_pd(b.0, a.0, m.0)))
+    }
+    #[inline(always)]
+    fn any(m: Self) -> bool {
+        avx!(_mm256_movemask_pd(m.0)) != 0
+    }
+    #[inline(always)]
+    fn round(self) -> Self {
+        F64x4(avx!(_mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0)))
+    }
+    #[inline(always)]
+    fn load(s: &[f64]) -> Self {
+        assert!(s.len() >= 4);
+        // SAFETY: four f64 in bounds (asserted); AVX per the module invariant.
+        F64x4(unsafe { _mm256_loadu_pd(s.as_ptr()) })
+    }
+    #[inline(always)]
+    fn load_vec3(v: &[Vector3<f64>]) -> [Self; 3] {
+        assert!(v.len() >= 4);
+        let p = v.as_ptr() as *const f64;
+        // SAFETY: 4 repr(C) vectors are 12 contiguous f64 in bounds (asserted); low halves get
+        // vectors 0–1, high halves vectors 2–3. AVX per the invariant.
+        unsafe {
+            let a = _mm256_loadu2_m128d(p.add(6), p);
+            let b = _mm256_loadu2_m128d(p.add(8), p.add(2));
+            let c = _mm256_loadu2_m128d(p.add(10), p.add(4));
+            [
+                F64x4(_mm256_shuffle_pd::<0b1010>(a, b)),
+                F64x4(_mm256_shuffle_pd::<0b0101>(a, c)),
+                F64x4(_mm256_shuffle_pd::<0b1010>(b, c)),
+            ]
+        }
+    }
+    #[inline(always)]
+    fn store_vec3(r: [Self; 3], out: &mut [Vector3<f64>]) {
+        assert!(out.len() >= 4);
+        let [x, y, z] = [r[0].0, r[1].0, r[2].0];
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); AVX per the invariant.
+        unsafe {
+            _mm256_storeu2_m128d(p.add(6), p, _mm256_shuffle_pd::<0b0000>(x, y));
+            _mm256_storeu2_m128d(p.add(8), p.add(2), _mm256_shuffle_pd::<0b1010>(z, x));
+            _mm256_storeu2_m128d(p.add(10), p.add(4), _mm256_shuffle_pd::<0b1111>(y, z));
+        }
+    }
+    #[inline(always)]
+    fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
+        assert!(q.len() >= 4);
+        let p = q.as_ptr() as *const f64;
+        // SAFETY: 4 repr(C) quaternions are 16 contiguous f64 in bounds (asserted); low halves
+        // hold quaternions 0–1, high halves 2–3. AVX per the invariant.
+        unsafe {
+            let a0 = _mm256_loadu2_m128d(p.add(8), p);
+            let a1 = _mm256_loadu2_m128d(p.add(10), p.add(2));
+            let b0 = _mm256_loadu2_m128d(p.add(12), p.add(4));
+            let b1 = _mm256_loadu2_m128d(p.add(14), p.add(6));
+            [
+                F64x4(_mm256_unpacklo_pd(a0, b0)),
+                F64x4(_mm256_unpackhi_pd(a0, b0)),
+                F64x4(_mm256_unpacklo_pd(a1, b1)),
+                F64x4(_mm256_unpackhi_pd(a1, b1)),
+            ]
+        }
+    }
+    #[inline(always)]
+    fn store_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
+        assert!(out.len() >= 4);
+        let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 16 f64 in bounds of the exclusive slice (asserted); AVX per the invariant.
+        unsafe {
+            _mm256_storeu2_m128d(p.add(8), p, _mm256_unpacklo_pd(x, y));
+            _mm256_storeu2_m128d(p.add(10), p.add(2), _mm256_unpacklo_pd(z, w));
+            _mm256_storeu2_m128d(p.add(12), p.add(4), _mm256_unpackhi_pd(x, y));
+            _mm256_storeu2_m128d(p.add(14), p.add(6), _mm256_unpackhi_pd(z, w));
+        }
+    }
+    #[inline(always)]
+    fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
+        assert!(m.len() >= 4);
+        let e = [0, 1, 2, 3].map(|k| m[k].to_cols_flat());
+        core::array::from_fn(|k| F64x4(avx!(_mm256_set_pd(e[3][k], e[2][k], e[1][k], e[0][k]))))
+    }
+    #[inline(always)]
+    fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
+        assert!(out.len() >= 4);
+        let mut e = [[0.0f64; 9]; 4];
+        for (k, reg) in r.iter().enumerate() {
+            let mut lanes = [0.0f64; 4];
+            // SAFETY: `lanes` holds four f64; AVX per the invariant.
+            unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), reg.0) };
+            for j in 0..4 {
+                e[j][k] = lanes[j];
+            }
+        }
+        for j in 0..4 {
+            out[j] = Matrix3::from_cols_flat(e[j]);
+        }
+    }
+}
+
+super::entry_points!(super::F32x8, super::F64x4, "avx2,fma");

@@ -1,0 +1,488 @@
+//! The lane abstraction the SIMD kernels are written against, and the kernels themselves,
+//! written once over it. No `unsafe` here: every register type (in `sse2.rs`, `avx2.rs`) wraps
+//! its intrinsics behind these safe, crate-private methods, and the generic kernels below are
+//! instantiated inside `#[target_feature]` entry points of those modules.
+//!
+//! Each kernel processes whole groups of `N` elements with the register type and hands the tail
+//! (fewer than `N` elements) to the scalar reference kernel, so every length is handled.
+
+use super::scalar;
+use crate::{EulerSeq, Matrix3, Quaternion, Real, Vector3};
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Polynomial coefficients per precision, for the vector sine and arc sine of slerp.
+pub(crate) trait PolyReal: Real {
+    /// sin r ≈ r + r·z·P(z), z = r², |r| ≤ π/4; coefficients highest degree first.
+    const SIN: &'static [Self];
+    /// cos r ≈ 1 − z/2 + z²·Q(z); highest degree first.
+    const COS: &'static [Self];
+    /// asin x ≈ x + x·z·A(z), z = x², |x| ≤ 1/2; highest degree first.
+    const ASIN: &'static [Self];
+    /// π/2 split into three parts for Cody–Waite argument reduction (first parts exact in products).
+    const PIO2: [Self; 3];
+    /// Beyond this |argument| the vector sine hands the group to the scalar path.
+    const SIN_LIMIT: Self;
+}
+
+#[allow(clippy::excessive_precision)]
+impl PolyReal for f32 {
+    // Cephes single-precision minimax coefficients (published constants).
+    const SIN: &'static [f32] = &[-1.951_529_6e-4, 8.332_161e-3, -1.666_665_5e-1];
+    const COS: &'static [f32] = &[2.443_315_7e-5, -1.388_731_6e-3, 4.166_664_6e-2];
+    const ASIN: &'static [f32] =
+        &[4.216_32e-2, 2.418_131_1e-2, 4.547_002_6e-2, 7.495_300_3e-2, 1.666_675_2e-1];
+    const PIO2: [f32; 3] = [1.570_312_5, 4.837_513e-4, 7.549_79e-8];
+    const SIN_LIMIT: f32 = 8192.0;
+}
+
+/// Taylor coefficients (−1)^k / (2k+1)! of sin, k = N..1, highest degree first.
+const fn sin_taylor<const N: usize>() -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut k = 1;
+    let mut fact = 1.0; // (2k+1)!
+    while k <= N {
+        fact *= (2 * k) as f64 * (2 * k + 1) as f64;
+        let sign = if k % 2 == 1 { -1.0 } else { 1.0 };
+        out[N - k] = sign / fact;
+        k += 1;
+    }
+    out
+}
+
+/// Taylor coefficients (−1)^k / (2k)! of cos for k = N+1..2 (the 1 − z/2 part is added apart).
+const fn cos_taylor<const N: usize>() -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut k = 2;
+    let mut fact = 2.0; // (2k)!
+    while k <= N + 1 {
+        fact *= (2 * k - 1) as f64 * (2 * k) as f64;
+        let sign = if k % 2 == 1 { -1.0 } else { 1.0 };
+        out[N + 1 - k] = sign / fact;
+        k += 1;
+    }
+    out
+}
+
+/// Series coefficients of asin x = Σ c_k x^(2k+1), c_k = (2k)! / (4^k (k!)² (2k+1)), k = N..1.
+const fn asin_taylor<const N: usize>() -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut k = 1;
+    let mut ratio = 1.0; // (2k)! / (4^k (k!)²) = Π (2j−1)/(2j)
+    while k <= N {
+        ratio *= (2 * k - 1) as f64 / (2 * k) as f64;
+        out[N - k] = ratio / (2 * k + 1) as f64;
+        k += 1;
+    }
+    out
+}
+
+const SIN64: [f64; 8] = sin_taylor::<8>();
+const COS64: [f64; 8] = cos_taylor::<8>();
+const ASIN64: [f64; 26] = asin_taylor::<26>();
+
+impl PolyReal for f64 {
+    // Taylor series: on |r| ≤ π/4 the first omitted terms are below 1e-19; the arc-sine series
+    // on |x| ≤ 1/2 is truncated after x⁵³ (remainder below 2e-17).
+    const SIN: &'static [f64] = &SIN64;
+    const COS: &'static [f64] = &COS64;
+    const ASIN: &'static [f64] = &ASIN64;
+    const PIO2: [f64; 3] = [1.570_796_326_734_125_6, 6.077_100_506_506_192e-11, 2.022_266_248_795_950_6e-21];
+    const SIN_LIMIT: f64 = 1.0e6;
+}
+
+/// A register of `N` lanes of `S`, with the arithmetic the kernels need.
+pub(crate) trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    /// The scalar type of a lane.
+    type S: PolyReal;
+    /// Number of lanes.
+    const N: usize;
+    fn splat(x: Self::S) -> Self;
+    /// self · b + c, fused where the backend has FMA.
+    fn mul_add(self, b: Self, c: Self) -> Self;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    /// Lane masks are registers with all bits set (true) or clear (false).
+    fn lt(self, o: Self) -> Self;
+    fn le(self, o: Self) -> Self;
+    fn eq(self, o: Self) -> Self;
+    fn and(self, o: Self) -> Self;
+    fn or(self, o: Self) -> Self;
+    fn xor(self, o: Self) -> Self;
+    /// `mask ? a : b` per lane.
+    fn select(mask: Self, a: Self, b: Self) -> Self;
+    /// True when any lane of the mask is set.
+    fn any(mask: Self) -> bool;
+    /// Nearest integer (ties to even) of lanes with |x| < 2³⁰.
+    fn round(self) -> Self;
+    /// The sign bit alone, in every lane.
+    fn sign_bit() -> Self {
+        Self::splat(-Self::S::ZERO)
+    }
+    /// Loads `N` scalars (`s.len() >= N`).
+    fn load(s: &[Self::S]) -> Self;
+    /// `N` vectors (`v.len() >= N`) as x, y, z registers.
+    fn load_vec3(v: &[Vector3<Self::S>]) -> [Self; 3];
+    /// Stores x, y, z registers as `N` vectors (`out.len() >= N`).
+    fn store_vec3(r: [Self; 3], out: &mut [Vector3<Self::S>]);
+    /// `N` quaternions as x, y, z, w registers.
+    fn load_quat(q: &[Quaternion<Self::S>]) -> [Self; 4];
+    /// Stores x, y, z, w registers as `N` quaternions.
+    fn store_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]);
+    /// `N` matrices as nine registers in memory order (column-major: m00, m10, m20, m01, …).
+    fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
+    /// Stores nine registers in memory order as `N` matrices.
+    fn store_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]);
+}
+
+#[inline(always)]
+fn horner<L: Lanes>(z: L, c: &[L::S]) -> L {
+    let mut acc = L::splat(c[0]);
+    for &k in &c[1..] {
+        acc = acc.mul_add(z, L::splat(k));
+    }
+    acc
+}
+
+/// sin and cos of |r| ≤ π/4.
+#[inline(always)]
+fn sin_cos_reduced<L: Lanes>(r: L) -> (L, L) {
+    let z = r * r;
+    let s = (r * z).mul_add(horner(z, L::S::SIN), r);
+    let c = (z * z).mul_add(horner(z, L::S::COS), L::splat(L::S::ONE) - z * L::splat(L::S::HALF));
+    (s, c)
+}
+
+/// Vector sine and cosine, and a mask of lanes whose argument is too large for the reduction.
+#[inline(always)]
+pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L, L) {
+    let [p1, p2, p3] = L::S::PIO2;
+    let j = (x * L::splat(L::S::TWO / L::S::PI)).round();
+    let r = x - j * L::splat(p1) - j * L::splat(p2) - j * L::splat(p3);
+    let (s, c) = sin_cos_reduced(r);
+    // Quadrant j mod 4: sin is s, c, −s, −c and cos is c, −s, −c, s.
+    let four = L::splat(L::S::from_f64(4.0));
+    let q = j - (j * L::splat(L::S::from_f64(0.25))).round_down() * four;
+    let one = L::splat(L::S::ONE);
+    let two = L::splat(L::S::TWO);
+    let odd = q.eq(one).or(q.eq(L::splat(L::S::from_f64(3.0))));
+    let neg_sin = two.le(q);
+    let neg_cos = q.eq(one).or(q.eq(two));
+    let sin = L::select(odd, c, s).xor(neg_sin.and(L::sign_bit()));
+    let cos = L::select(odd, s, c).xor(neg_cos.and(L::sign_bit()));
+    let too_big = L::splat(L::S::SIN_LIMIT).lt(x.abs());
+    (sin, cos, too_big)
+}
+
+/// Vector sine, and a mask of lanes whose argument is too large for the reduction.
+#[inline(always)]
+pub(crate) fn sin<L: Lanes>(x: L) -> (L, L) {
+    let (s, _, big) = sin_cos(x);
+    (s, big)
+}
+
+trait RoundDown {
+    fn round_down(self) -> Self;
+}
+impl<L: Lanes> RoundDown for L {
+    /// floor for exact multiples of 1/4 (j/4 with integer j): round, then step down if above.
+    #[inline(always)]
+    fn round_down(self) -> Self {
+        let r = self.round();
+        r - L::select(self.lt(r), L::splat(L::S::ONE), L::splat(L::S::ZERO))
+    }
+}
+
+/// asin of |x| ≤ 1/2.
+#[inline(always)]
+fn asin_small<L: Lanes>(x: L) -> L {
+    let z = x * x;
+    (x * z).mul_add(horner(z, L::S::ASIN), x)
+}
+
+/// acos of d ∈ [0, 1].
+#[inline(always)]
+pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
+    let half = L::splat(L::S::HALF);
+    let big = half.lt(d);
+    let s = ((L::splat(L::S::ONE) - d) * half).sqrt();
+    let a_big = asin_small(s) * L::splat(L::S::TWO);
+    let a_small = L::splat(L::S::FRAC_PI_2) - asin_small(d);
+    L::select(big, a_big, a_small)
+}
+
+#[inline(always)]
+fn rotate_lanes<L: Lanes>(q: [L; 4], v: [L; 3]) -> [L; 3] {
+    let [qx, qy, qz, qw] = q;
+    let [vx, vy, vz] = v;
+    let two = L::splat(L::S::TWO);
+    // t = 2 (u × v); v' = v + w t + u × t (as `Quaternion::rotate`).
+    let tx = qy.mul_add(vz, -(qz * vy)) * two;
+    let ty = qz.mul_add(vx, -(qx * vz)) * two;
+    let tz = qx.mul_add(vy, -(qy * vx)) * two;
+    let cx = qy.mul_add(tz, -(qz * ty));
+    let cy = qz.mul_add(tx, -(qx * tz));
+    let cz = qx.mul_add(ty, -(qy * tx));
+    [qw.mul_add(tx, vx) + cx, qw.mul_add(ty, vy) + cy, qw.mul_add(tz, vz) + cz]
+}
+
+#[inline(always)]
+fn splat_quat<L: Lanes>(q: Quaternion<L::S>) -> [L; 4] {
+    [L::splat(q.x), L::splat(q.y), L::splat(q.z), L::splat(q.w)]
+}
+
+#[inline(always)]
+pub(crate) fn rotate_into<L: Lanes>(q: Quaternion<L::S>, v: &[Vector3<L::S>], out: &mut [Vector3<L::S>]) {
+    let qs = splat_quat::<L>(q);
+    let mut ci = v.chunks_exact(L::N);
+    let mut co = out.chunks_exact_mut(L::N);
+    for (i, o) in (&mut ci).zip(&mut co) {
+        L::store_vec3(rotate_lanes(qs, L::load_vec3(i)), o);
+    }
+    scalar::rotate_into(q, ci.remainder(), co.into_remainder());
+}
+
+#[inline(always)]
+pub(crate) fn rotate_in_place<L: Lanes>(q: Quaternion<L::S>, v: &mut [Vector3<L::S>]) {
+    let qs = splat_quat::<L>(q);
+    let mut c = v.chunks_exact_mut(L::N);
+    for o in &mut c {
+        let r = rotate_lanes(qs, L::load_vec3(o));
+        L::store_vec3(r, o);
+    }
+    scalar::rotate_in_place(q, c.into_remainder());
+}
+
+#[inline(always)]
+pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>], out: &mut [Vector3<L::S>]) {
+    let mut cq = q.chunks_exact(L::N);
+    let mut cv = v.chunks_exact(L::N);
+    let mut co = out.chunks_exact_mut(L::N);
+    for ((a, b), o) in (&mut cq).zip(&mut cv).zip(&mut co) {
+        L::store_vec3(rotate_lanes(L::load_quat(a), L::load_vec3(b)), o);
+    }
+    scalar::rotate_each(cq.remainder(), cv.remainder(), co.into_remainder());
+}
+
+#[inline(always)]
+fn mul_lanes<L: Lanes>(a: [L; 4], b: [L; 4]) -> [L; 4] {
+    let [ax, ay, az, aw] = a;
+    let [bx, by, bz, bw] = b;
+    [
+        aw.mul_add(bx, ax * bw) + ay.mul_add(bz, -(az * by)),
+        aw.mul_add(by, -(ax * bz)) + ay.mul_add(bw, az * bx),
+        aw.mul_add(bz, ax * by) - ay.mul_add(bx, -(az * bw)),
+        aw.mul_add(bw, -(ax * bx)) - ay.mul_add(by, az * bz),
+    ]
+}
+
+#[inline(always)]
+pub(crate) fn mul_pairs<L: Lanes>(
+    a: &[Quaternion<L::S>],
+    b: &[Quaternion<L::S>],
+    out: &mut [Quaternion<L::S>],
+) {
+    let mut ca = a.chunks_exact(L::N);
+    let mut cb = b.chunks_exact(L::N);
+    let mut co = out.chunks_exact_mut(L::N);
+    for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+        L::store_quat(mul_lanes(L::load_quat(x), L::load_quat(y)), o);
+    }
+    scalar::mul_pairs(ca.remainder(), cb.remainder(), co.into_remainder());
+}
+
+#[inline(always)]
+fn dot4<L: Lanes>(a: [L; 4], b: [L; 4]) -> L {
+    a[0].mul_add(b[0], a[1] * b[1]) + a[2].mul_add(b[2], a[3] * b[3])
+}
+
+/// Slerp of one group; `None` when a lane needs the scalar path (argument out of range).
+#[inline(always)]
+fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+    let zero = L::splat(L::S::ZERO);
+    let one = L::splat(L::S::ONE);
+    let d = dot4(a, b);
+    // Put b on a's hemisphere (−0 is not flipped, as in the scalar code).
+    let flip = d.lt(zero).and(L::sign_bit());
+    let b = [b[0].xor(flip), b[1].xor(flip), b[2].xor(flip), b[3].xor(flip)];
+    let d = d.xor(flip);
+    let linear = (one - L::splat(L::S::EPSILON)).lt(d);
+    let theta = acos_unit(d);
+    let (s, _) = sin(theta);
+    let (sa, big_a) = sin((one - t) * theta);
+    let (sb, big_b) = sin(t * theta);
+    if L::any(big_a.or(big_b)) {
+        return None;
+    }
+    let wa = L::select(linear, one - t, sa / s);
+    let wb = L::select(linear, t, sb / s);
+    Some([
+        a[0].mul_add(wa, b[0] * wb),
+        a[1].mul_add(wa, b[1] * wb),
+        a[2].mul_add(wa, b[2] * wb),
+        a[3].mul_add(wa, b[3] * wb),
+    ])
+}
+
+/// Nlerp of one group; `None` when a lane's norm needs the rescaling scalar path.
+#[inline(always)]
+fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+    let zero = L::splat(L::S::ZERO);
+    let d = dot4(a, b);
+    let flip = d.lt(zero).and(L::sign_bit());
+    let b = [b[0].xor(flip), b[1].xor(flip), b[2].xor(flip), b[3].xor(flip)];
+    let l = [
+        (b[0] - a[0]).mul_add(t, a[0]),
+        (b[1] - a[1]).mul_add(t, a[1]),
+        (b[2] - a[2]).mul_add(t, a[2]),
+        (b[3] - a[3]).mul_add(t, a[3]),
+    ];
+    let n2 = dot4(l, l);
+    let ok = L::splat(L::S::TINY_SQUARED).lt(n2).and(n2.lt(L::splat(L::S::HUGE_SQUARED)));
+    // A NaN norm fails `ok` too; the scalar path gives NaN for it as well.
+    if L::any(ok.xor(L::eq(zero, zero))) {
+        return None;
+    }
+    let inv = L::splat(L::S::ONE) / n2.sqrt();
+    Some([l[0] * inv, l[1] * inv, l[2] * inv, l[3] * inv])
+}
+
+macro_rules! pairs_kernel {
+    ($name:ident, $each:ident, $lanes:ident, $scalar:ident, $scalar_each:ident) => {
+        #[inline(always)]
+        pub(crate) fn $name<L: Lanes>(
+            a: &[Quaternion<L::S>],
+            b: &[Quaternion<L::S>],
+            t: L::S,
+            out: &mut [Quaternion<L::S>],
+        ) {
+            let tv = L::splat(t);
+            let mut ca = a.chunks_exact(L::N);
+            let mut cb = b.chunks_exact(L::N);
+            let mut co = out.chunks_exact_mut(L::N);
+            for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+                match $lanes(L::load_quat(x), L::load_quat(y), tv) {
+                    Some(r) => L::store_quat(r, o),
+                    None => scalar::$scalar(x, y, t, o),
+                }
+            }
+            scalar::$scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
+        }
+
+        #[inline(always)]
+        pub(crate) fn $each<L: Lanes>(
+            a: &[Quaternion<L::S>],
+            b: &[Quaternion<L::S>],
+            t: &[L::S],
+            out: &mut [Quaternion<L::S>],
+        ) {
+            let mut ca = a.chunks_exact(L::N);
+            let mut cb = b.chunks_exact(L::N);
+            let mut ct = t.chunks_exact(L::N);
+            let mut co = out.chunks_exact_mut(L::N);
+            for (((x, y), tt), o) in (&mut ca).zip(&mut cb).zip(&mut ct).zip(&mut co) {
+                match $lanes(L::load_quat(x), L::load_quat(y), L::load(tt)) {
+                    Some(r) => L::store_quat(r, o),
+                    None => scalar::$scalar_each(x, y, tt, o),
+                }
+            }
+            scalar::$scalar_each(ca.remainder(), cb.remainder(), ct.remainder(), co.into_remainder());
+        }
+    };
+}
+
+pairs_kernel!(slerp_pairs, slerp_pairs_each, slerp_lanes, slerp_pairs, slerp_pairs_each);
+pairs_kernel!(nlerp_pairs, nlerp_pairs_each, nlerp_lanes, nlerp_pairs, nlerp_pairs_each);
+
+#[inline(always)]
+pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
+    let one = L::splat(L::S::ONE);
+    let mut cq = q.chunks_exact(L::N);
+    let mut co = out.chunks_exact_mut(L::N);
+    for (i, o) in (&mut cq).zip(&mut co) {
+        let [x, y, z, w] = L::load_quat(i);
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        L::store_mat3(
+            [
+                one - (yy + zz),
+                xy + wz,
+                xz - wy,
+                xy - wz,
+                one - (xx + zz),
+                yz + wx,
+                xz + wy,
+                yz - wx,
+                one - (xx + yy),
+            ],
+            o,
+        );
+    }
+    scalar::to_mat3(cq.remainder(), co.into_remainder());
+}
+
+#[inline(always)]
+pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::S>]) {
+    let one = L::splat(L::S::ONE);
+    let half = L::splat(L::S::HALF);
+    let mut cm = m.chunks_exact(L::N);
+    let mut co = out.chunks_exact_mut(L::N);
+    for (i, o) in (&mut cm).zip(&mut co) {
+        let [m00, m10, m20, m01, m11, m21, m02, m12, m22] = L::load_mat3(i);
+        // Shepperd's branches of `Quaternion::from_mat3`, chosen per lane with masks.
+        let trace = m00 + m11 + m22;
+        let cw = m00.le(trace).and(m11.le(trace)).and(m22.le(trace));
+        let cx = m11.le(m00).and(m22.le(m00));
+        let cy = m22.le(m11);
+        let rw = one + trace;
+        let rx = one + m00 - m11 - m22;
+        let ry = one - m00 + m11 - m22;
+        let rz = one - m00 - m11 + m22;
+        let r2 = L::select(cw, rw, L::select(cx, rx, L::select(cy, ry, rz)));
+        let r = r2.sqrt();
+        let s = half / r;
+        let h = r * half;
+        let a = (m21 - m12) * s;
+        let b = (m02 - m20) * s;
+        let c = (m10 - m01) * s;
+        let d = (m01 + m10) * s;
+        let e = (m02 + m20) * s;
+        let f = (m12 + m21) * s;
+        let pick = |w: L, x: L, y: L, z: L| L::select(cw, w, L::select(cx, x, L::select(cy, y, z)));
+        L::store_quat([pick(a, h, d, e), pick(b, d, h, f), pick(c, e, f, h), pick(h, a, b, c)], o);
+    }
+    scalar::from_mat3(cm.remainder(), co.into_remainder());
+}
+
+#[inline(always)]
+pub(crate) fn euler_to_quats<L: Lanes>(seq: EulerSeq, angles: &[[L::S; 3]], out: &mut [Quaternion<L::S>]) {
+    let axes = seq.axes();
+    // Factors left to right: intrinsic a b c; extrinsic c b a (as `Quaternion::from_euler`).
+    let order = if seq.is_intrinsic() { [0, 1, 2] } else { [2, 1, 0] };
+    let zero = L::splat(L::S::ZERO);
+    let half = L::splat(L::S::HALF);
+    let v = super::flat::arrays_as_vec3s(angles);
+    let mut ca = v.chunks_exact(L::N);
+    let mut cr = angles.chunks_exact(L::N);
+    let mut co = out.chunks_exact_mut(L::N);
+    for ((i, raw), o) in (&mut ca).zip(&mut cr).zip(&mut co) {
+        let a = L::load_vec3(i);
+        let mut big = zero;
+        let factors = order.map(|k| {
+            let (s, c, b) = sin_cos(a[k] * half);
+            big = big.or(b);
+            let mut q = [zero, zero, zero, c];
+            q[axes[k].index()] = s;
+            q
+        });
+        if L::any(big) {
+            scalar::euler_to_quats(seq, raw, o);
+            continue;
+        }
+        L::store_quat(mul_lanes(mul_lanes(factors[0], factors[1]), factors[2]), o);
+    }
+    scalar::euler_to_quats(seq, cr.remainder(), co.into_remainder());
+}

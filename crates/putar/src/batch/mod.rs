@@ -1,0 +1,811 @@
+//! Slice kernels: the same rotations applied to many elements at once, with SIMD.
+//!
+//! Every function takes the users' layout (slices of [`Vector3`], [`Quaternion`],
+//! [`Matrix3`], or flat `&[f32]`/`&[f64]` in xyz / xyzw order through [`vec3s_from_flat`] and
+//! [`quats_from_flat`]); the SIMD kernels transpose to structure-of-arrays in registers.
+//!
+//! Backends ([`Backend`]): on x86-64, AVX2 + FMA when the CPU has them (detected at run time),
+//! SSE2 otherwise; elsewhere the scalar path, which is also the reference every SIMD path is
+//! tested against. [`Batch::new`] picks a backend explicitly; the free functions use
+//! [`Batch::best`]. With the `rayon` feature, slices of 65,536 elements or more are split
+//! across threads.
+//!
+//! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
+//! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
+//! slerp uses polynomial sine / arc-cosine and agrees within 2e-6 (f32) and 1e-14 (f64)
+//! per component; nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
+//! does not cover (huge interpolation parameters, norms that need rescaling) are computed by the
+//! scalar path.
+//!
+//! Output slices must have the length of the inputs; otherwise [`Error::LengthMismatch`] is
+//! returned and nothing is written.
+//!
+//! ```
+//! use putar::{batch, Quat, Vec3};
+//! let q = Quat::from_rotation_z(core::f32::consts::FRAC_PI_2);
+//! let mut points = vec![Vec3::X; 100];
+//! batch::rotate_vectors(q, &mut points);
+//! assert!(points.iter().all(|p| p.abs_diff_eq(Vec3::Y, 1e-6)));
+//! ```
+
+use crate::{Error, EulerSeq, Matrix3, Quaternion, Real, Vector3};
+
+mod flat;
+mod lanes;
+mod scalar;
+
+#[cfg(target_arch = "x86_64")]
+mod avx2;
+#[cfg(target_arch = "x86_64")]
+mod sse2;
+
+pub use flat::{quats_from_flat, quats_from_flat_mut, vec3s_from_flat, vec3s_from_flat_mut};
+
+/// An instruction-set path of the batch kernels.
+///
+/// ```
+/// use putar::batch::Backend;
+/// assert!(Backend::Scalar.is_available());
+/// assert!(Backend::best().is_available());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Backend {
+    /// Plain loops over the core operations: the reference, available everywhere.
+    Scalar,
+    /// 128-bit SSE2 registers (x86-64 only; part of its baseline).
+    Sse2,
+    /// 256-bit AVX2 registers with fused multiply-add (x86-64 CPUs that have AVX2 and FMA).
+    Avx2,
+}
+
+impl Backend {
+    /// All backends, slowest first.
+    ///
+    /// ```
+    /// assert_eq!(putar::batch::Backend::ALL.len(), 3);
+    /// ```
+    pub const ALL: [Backend; 3] = [Backend::Scalar, Backend::Sse2, Backend::Avx2];
+
+    /// True when this CPU can run the backend.
+    ///
+    /// ```
+    /// use putar::batch::Backend;
+    /// # #[cfg(target_arch = "x86_64")]
+    /// assert!(Backend::Sse2.is_available());
+    /// ```
+    pub fn is_available(self) -> bool {
+        match self {
+            Backend::Scalar => true,
+            #[cfg(target_arch = "x86_64")]
+            Backend::Sse2 => true,
+            #[cfg(all(target_arch = "x86_64", feature = "std"))]
+            Backend::Avx2 => std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma"),
+            #[allow(unreachable_patterns)]
+            _ => false,
+        }
+    }
+
+    /// The fastest backend this CPU can run.
+    ///
+    /// ```
+    /// let b = putar::batch::Backend::best();
+    /// assert!(b.is_available());
+    /// ```
+    pub fn best() -> Backend {
+        if Backend::Avx2.is_available() {
+            Backend::Avx2
+        } else if Backend::Sse2.is_available() {
+            Backend::Sse2
+        } else {
+            Backend::Scalar
+        }
+    }
+
+    /// Lower-case name: "scalar", "sse2" or "avx2".
+    ///
+    /// ```
+    /// assert_eq!(putar::batch::Backend::Avx2.name(), "avx2");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Scalar => "scalar",
+            Backend::Sse2 => "sse2",
+            Backend::Avx2 => "avx2",
+        }
+    }
+}
+
+mod private {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+
+    /// The kernel table of one backend and precision. All functions expect slices of equal
+    /// length (checked by `Batch`).
+    #[allow(clippy::type_complexity)]
+    pub struct Kernels<T: 'static> {
+        pub rotate_into: fn(crate::Quaternion<T>, &[crate::Vector3<T>], &mut [crate::Vector3<T>]),
+        pub rotate_in_place: fn(crate::Quaternion<T>, &mut [crate::Vector3<T>]),
+        pub rotate_each: fn(&[crate::Quaternion<T>], &[crate::Vector3<T>], &mut [crate::Vector3<T>]),
+        pub mul_pairs: fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], &mut [crate::Quaternion<T>]),
+        pub slerp_pairs: fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], T, &mut [crate::Quaternion<T>]),
+        pub slerp_pairs_each:
+            fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], &[T], &mut [crate::Quaternion<T>]),
+        pub nlerp_pairs: fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], T, &mut [crate::Quaternion<T>]),
+        pub nlerp_pairs_each:
+            fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], &[T], &mut [crate::Quaternion<T>]),
+        pub to_mat3: fn(&[crate::Quaternion<T>], &mut [crate::Matrix3<T>]),
+        pub from_mat3: fn(&[crate::Matrix3<T>], &mut [crate::Quaternion<T>]),
+        pub euler_to_quats: fn(crate::EulerSeq, &[[T; 3]], &mut [crate::Quaternion<T>]),
+    }
+}
+use private::Kernels;
+
+/// Builds the kernel tables `F32` and `F64` of a SIMD backend module from the generic kernels
+/// in `lanes.rs`, instantiated inside `#[target_feature]` functions.
+macro_rules! entry_points {
+    ($l32:ty, $l64:ty, $feat:literal) => {
+        $crate::batch::entry_points!(@table F32, f32, $l32, $feat);
+        $crate::batch::entry_points!(@table F64, f64, $l64, $feat);
+    };
+    (@table $table:ident, $s:ty, $l:ty, $feat:literal) => {
+        #[allow(non_snake_case)]
+        mod $table {
+            #![allow(unsafe_code)]
+            use $crate::batch::lanes;
+            use $crate::{Matrix3, Quaternion, Vector3};
+            type Q = Quaternion<$s>;
+            type V = Vector3<$s>;
+            type M = Matrix3<$s>;
+            $crate::batch::entry_points!(@fn $feat, $l, rotate_into(q: Q, v: &[V], o: &mut [V]));
+            $crate::batch::entry_points!(@fn $feat, $l, rotate_in_place(q: Q, v: &mut [V]));
+            $crate::batch::entry_points!(@fn $feat, $l, rotate_each(q: &[Q], v: &[V], o: &mut [V]));
+            $crate::batch::entry_points!(@fn $feat, $l, mul_pairs(a: &[Q], b: &[Q], o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, slerp_pairs(a: &[Q], b: &[Q], t: $s, o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, slerp_pairs_each(a: &[Q], b: &[Q], t: &[$s], o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, nlerp_pairs(a: &[Q], b: &[Q], t: $s, o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, nlerp_pairs_each(a: &[Q], b: &[Q], t: &[$s], o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, to_mat3(q: &[Q], o: &mut [M]));
+            $crate::batch::entry_points!(@fn $feat, $l, from_mat3(m: &[M], o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, euler_to_quats(seq: $crate::EulerSeq, a: &[[$s; 3]], o: &mut [Q]));
+            pub(crate) static TABLE: $crate::batch::private::Kernels<$s> = $crate::batch::private::Kernels {
+                rotate_into,
+                rotate_in_place,
+                rotate_each,
+                mul_pairs,
+                slerp_pairs,
+                slerp_pairs_each,
+                nlerp_pairs,
+                nlerp_pairs_each,
+                to_mat3,
+                from_mat3,
+                euler_to_quats,
+            };
+        }
+        pub(crate) use $table::TABLE as $table;
+    };
+    (@fn $feat:literal, $l:ty, $name:ident($($arg:ident: $ty:ty),*)) => {
+        pub(super) fn $name($($arg: $ty),*) {
+            #[target_feature(enable = $feat)]
+            unsafe fn inner($($arg: $ty),*) {
+                lanes::$name::<$l>($($arg),*)
+            }
+            // SAFETY: this function is only reachable through the module's kernel table, which
+            // `Batch` hands out only for a backend whose `is_available()` returned true, i.e. on
+            // a CPU that has every feature enabled for `inner`.
+            unsafe { inner($($arg),*) }
+        }
+    };
+}
+pub(crate) use entry_points;
+
+macro_rules! scalar_table {
+    ($t:ty) => {
+        Kernels {
+            rotate_into: scalar::rotate_into::<$t>,
+            rotate_in_place: scalar::rotate_in_place::<$t>,
+            rotate_each: scalar::rotate_each::<$t>,
+            mul_pairs: scalar::mul_pairs::<$t>,
+            slerp_pairs: scalar::slerp_pairs::<$t>,
+            slerp_pairs_each: scalar::slerp_pairs_each::<$t>,
+            nlerp_pairs: scalar::nlerp_pairs::<$t>,
+            nlerp_pairs_each: scalar::nlerp_pairs_each::<$t>,
+            to_mat3: scalar::to_mat3::<$t>,
+            from_mat3: scalar::from_mat3::<$t>,
+            euler_to_quats: scalar::euler_to_quats::<$t>,
+        }
+    };
+}
+static SCALAR_F32: Kernels<f32> = scalar_table!(f32);
+static SCALAR_F64: Kernels<f64> = scalar_table!(f64);
+
+/// The precisions the batch kernels exist for: `f32` and `f64` (sealed).
+///
+/// ```
+/// fn rotate_all<T: putar::batch::BatchReal>(q: putar::Quaternion<T>, v: &mut [putar::Vector3<T>]) {
+///     putar::batch::rotate_vectors(q, v);
+/// }
+/// let mut v = [putar::DVec3::X];
+/// rotate_all(putar::DQuat::IDENTITY, &mut v);
+/// assert_eq!(v[0], putar::DVec3::X);
+/// ```
+pub trait BatchReal: Real + private::Sealed {
+    #[doc(hidden)]
+    fn kernels(backend: Backend) -> &'static Kernels<Self>;
+}
+
+impl BatchReal for f32 {
+    #[inline]
+    fn kernels(backend: Backend) -> &'static Kernels<f32> {
+        match backend {
+            #[cfg(target_arch = "x86_64")]
+            Backend::Sse2 => &sse2::F32,
+            #[cfg(target_arch = "x86_64")]
+            Backend::Avx2 => &avx2::F32,
+            _ => &SCALAR_F32,
+        }
+    }
+}
+
+impl BatchReal for f64 {
+    #[inline]
+    fn kernels(backend: Backend) -> &'static Kernels<f64> {
+        match backend {
+            #[cfg(target_arch = "x86_64")]
+            Backend::Sse2 => &sse2::F64,
+            #[cfg(target_arch = "x86_64")]
+            Backend::Avx2 => &avx2::F64,
+            _ => &SCALAR_F64,
+        }
+    }
+}
+
+/// A chosen backend; its methods are the batch kernels. Obtain one with [`Batch::best`] or,
+/// to run a particular path (tests, comparisons), [`Batch::new`].
+///
+/// ```
+/// use putar::batch::{Backend, Batch};
+/// use putar::{Quat, Vec3};
+/// let scalar = Batch::new(Backend::Scalar).unwrap();
+/// let fast = Batch::best();
+/// let q = Quat::from_rotation_x(0.3);
+/// let v: Vec<Vec3> = (0..20).map(|i| Vec3::new(i as f32, 1.0, 2.0)).collect();
+/// let (mut a, mut b) = (vec![Vec3::ZERO; 20], vec![Vec3::ZERO; 20]);
+/// scalar.rotate_vectors_into(q, &v, &mut a).unwrap();
+/// fast.rotate_vectors_into(q, &v, &mut b).unwrap();
+/// assert!(a.iter().zip(&b).all(|(x, y)| x.abs_diff_eq(*y, 1e-5)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Batch {
+    backend: Backend,
+}
+
+/// Slices at least this long are split across threads with the `rayon` feature.
+#[cfg(feature = "rayon")]
+pub const PARALLEL_MIN_LEN: usize = 1 << 16;
+#[cfg(feature = "rayon")]
+const PARALLEL_CHUNK: usize = 1 << 14;
+
+fn check_len(what: &'static str, expected: usize, found: usize) -> Result<(), Error> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(Error::LengthMismatch { what, expected, found })
+    }
+}
+
+/// Runs `f` on the slices, or with `rayon` on matching pieces of long slices in parallel.
+macro_rules! split_run {
+    ($f:expr, [$($inp:expr),*], $out:expr) => {{
+        let f = $f;
+        let out = $out;
+        #[cfg(feature = "rayon")]
+        {
+            if out.len() >= PARALLEL_MIN_LEN {
+                use rayon::prelude::*;
+                out.par_chunks_mut(PARALLEL_CHUNK).enumerate().for_each(|(i, o)| {
+                    let lo = i * PARALLEL_CHUNK;
+                    #[allow(unused_variables)]
+                    let hi = lo + o.len();
+                    f($(&$inp[lo..hi],)* o)
+                });
+            } else {
+                f($($inp,)* out)
+            }
+        }
+        #[cfg(not(feature = "rayon"))]
+        {
+            f($($inp,)* out)
+        }
+    }};
+}
+
+impl Batch {
+    /// The given backend, or [`Error::OutOfRange`] when this CPU cannot run it.
+    ///
+    /// ```
+    /// use putar::batch::{Backend, Batch};
+    /// assert!(Batch::new(Backend::Scalar).is_ok());
+    /// for b in Backend::ALL {
+    ///     assert_eq!(Batch::new(b).is_ok(), b.is_available());
+    /// }
+    /// ```
+    pub fn new(backend: Backend) -> Result<Self, Error> {
+        if backend.is_available() {
+            Ok(Self { backend })
+        } else {
+            Err(Error::OutOfRange {
+                what: "batch backend (index into Backend::ALL) not supported by this CPU",
+                value: Backend::ALL.iter().position(|&b| b == backend).unwrap_or(0) as f64,
+                expected: "a backend whose is_available() is true",
+            })
+        }
+    }
+
+    /// The fastest backend of this CPU.
+    ///
+    /// ```
+    /// assert_eq!(putar::batch::Batch::best().backend(), putar::batch::Backend::best());
+    /// ```
+    pub fn best() -> Self {
+        Self { backend: Backend::best() }
+    }
+
+    /// The scalar reference path.
+    ///
+    /// ```
+    /// assert_eq!(putar::batch::Batch::scalar().backend(), putar::batch::Backend::Scalar);
+    /// ```
+    pub fn scalar() -> Self {
+        Self { backend: Backend::Scalar }
+    }
+
+    /// The backend this value runs.
+    ///
+    /// ```
+    /// use putar::batch::{Backend, Batch};
+    /// assert_eq!(Batch::new(Backend::Scalar).unwrap().backend(), Backend::Scalar);
+    /// ```
+    pub fn backend(self) -> Backend {
+        self.backend
+    }
+
+    /// Rotates every vector by `q` in place (unit `q`).
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat, Vec3};
+    /// let mut v = [Vec3::X; 9];
+    /// Batch::best().rotate_vectors(Quat::from_rotation_z(core::f32::consts::PI), &mut v);
+    /// assert!(v.iter().all(|p| p.abs_diff_eq(-Vec3::X, 1e-6)));
+    /// ```
+    pub fn rotate_vectors<T: BatchReal>(self, q: Quaternion<T>, v: &mut [Vector3<T>]) {
+        let k = T::kernels(self.backend);
+        split_run!(|o: &mut [Vector3<T>]| (k.rotate_in_place)(q, o), [], v)
+    }
+
+    /// Writes `q * v[i]` to `out[i]`; `out` must be as long as `v`.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Error, Quat, Vec3};
+    /// let v = [Vec3::Y; 3];
+    /// let mut out = [Vec3::ZERO; 3];
+    /// Batch::best().rotate_vectors_into(Quat::IDENTITY, &v, &mut out).unwrap();
+    /// assert_eq!(out, v);
+    /// let mut short = [Vec3::ZERO; 2];
+    /// let err = Batch::best().rotate_vectors_into(Quat::IDENTITY, &v, &mut short).unwrap_err();
+    /// assert!(matches!(err, Error::LengthMismatch { expected: 3, found: 2, .. }));
+    /// ```
+    pub fn rotate_vectors_into<T: BatchReal>(
+        self,
+        q: Quaternion<T>,
+        v: &[Vector3<T>],
+        out: &mut [Vector3<T>],
+    ) -> Result<(), Error> {
+        check_len("rotate_vectors_into: output slice vs input vectors", v.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(|v: &[Vector3<T>], o: &mut [Vector3<T>]| (k.rotate_into)(q, v, o), [v], out);
+        Ok(())
+    }
+
+    /// Writes `q[i] * v[i]` to `out[i]`: each vector rotated by its own (unit) quaternion.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat, Vec3};
+    /// let q = [Quat::IDENTITY, Quat::from_rotation_z(core::f32::consts::FRAC_PI_2)];
+    /// let v = [Vec3::X, Vec3::X];
+    /// let mut out = [Vec3::ZERO; 2];
+    /// Batch::best().rotate_each(&q, &v, &mut out).unwrap();
+    /// assert!(out[1].abs_diff_eq(Vec3::Y, 1e-6));
+    /// ```
+    pub fn rotate_each<T: BatchReal>(
+        self,
+        q: &[Quaternion<T>],
+        v: &[Vector3<T>],
+        out: &mut [Vector3<T>],
+    ) -> Result<(), Error> {
+        check_len("rotate_each: vectors vs quaternions", q.len(), v.len())?;
+        check_len("rotate_each: output slice vs inputs", q.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |q: &[Quaternion<T>], v: &[Vector3<T>], o: &mut [Vector3<T>]| (k.rotate_each)(q, v, o),
+            [q, v],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes the Hamilton products `a[i] * b[i]` to `out[i]`.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::from_rotation_x(0.25); 5];
+    /// let mut out = [Quat::IDENTITY; 5];
+    /// Batch::best().mul_pairs(&a, &a, &mut out).unwrap();
+    /// assert!(out[4].abs_diff_eq(Quat::from_rotation_x(0.5), 1e-6));
+    /// ```
+    pub fn mul_pairs<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("mul_pairs: right factors vs left factors", a.len(), b.len())?;
+        check_len("mul_pairs: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], o: &mut [Quaternion<T>]| (k.mul_pairs)(a, b, o),
+            [a, b],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes `a[i].slerp(b[i], t)` to `out[i]` (shortest path, unit inputs).
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::IDENTITY; 9];
+    /// let b = [Quat::from_rotation_y(1.0); 9];
+    /// let mut out = [Quat::IDENTITY; 9];
+    /// Batch::best().slerp_pairs(&a, &b, 0.5, &mut out).unwrap();
+    /// assert!(out[8].abs_diff_eq(Quat::from_rotation_y(0.5), 1e-6));
+    /// ```
+    pub fn slerp_pairs<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        t: T,
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("slerp_pairs: end quaternions vs start quaternions", a.len(), b.len())?;
+        check_len("slerp_pairs: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], o: &mut [Quaternion<T>]| (k.slerp_pairs)(a, b, t, o),
+            [a, b],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes `a[i].slerp(b[i], t[i])` to `out[i]`: one parameter per pair.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::IDENTITY; 2];
+    /// let b = [Quat::from_rotation_y(1.0); 2];
+    /// let mut out = [Quat::IDENTITY; 2];
+    /// Batch::best().slerp_pairs_each(&a, &b, &[0.0, 1.0], &mut out).unwrap();
+    /// assert!(out[0].abs_diff_eq(a[0], 1e-7) && out[1].abs_diff_eq(b[1], 1e-6));
+    /// ```
+    pub fn slerp_pairs_each<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        t: &[T],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("slerp_pairs_each: end quaternions vs start quaternions", a.len(), b.len())?;
+        check_len("slerp_pairs_each: parameters vs pairs", a.len(), t.len())?;
+        check_len("slerp_pairs_each: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], t: &[T], o: &mut [Quaternion<T>]| (k.slerp_pairs_each)(
+                a, b, t, o
+            ),
+            [a, b, t],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes `a[i].nlerp(b[i], t)` to `out[i]`.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::IDENTITY; 3];
+    /// let b = [Quat::from_rotation_z(1.0); 3];
+    /// let mut out = [Quat::IDENTITY; 3];
+    /// Batch::best().nlerp_pairs(&a, &b, 0.5, &mut out).unwrap();
+    /// assert!(out[2].abs_diff_eq(Quat::from_rotation_z(0.5), 1e-6));
+    /// ```
+    pub fn nlerp_pairs<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        t: T,
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("nlerp_pairs: end quaternions vs start quaternions", a.len(), b.len())?;
+        check_len("nlerp_pairs: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], o: &mut [Quaternion<T>]| (k.nlerp_pairs)(a, b, t, o),
+            [a, b],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes `a[i].nlerp(b[i], t[i])` to `out[i]`.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::IDENTITY; 2];
+    /// let b = [Quat::from_rotation_z(1.0); 2];
+    /// let mut out = [Quat::IDENTITY; 2];
+    /// Batch::best().nlerp_pairs_each(&a, &b, &[0.0, 1.0], &mut out).unwrap();
+    /// assert!(out[1].abs_diff_eq(b[1], 1e-6));
+    /// ```
+    pub fn nlerp_pairs_each<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        t: &[T],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("nlerp_pairs_each: end quaternions vs start quaternions", a.len(), b.len())?;
+        check_len("nlerp_pairs_each: parameters vs pairs", a.len(), t.len())?;
+        check_len("nlerp_pairs_each: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], t: &[T], o: &mut [Quaternion<T>]| (k.nlerp_pairs_each)(
+                a, b, t, o
+            ),
+            [a, b, t],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes the rotation matrix of each (unit) quaternion, as [`Quaternion::to_mat3`].
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Mat3, Quat};
+    /// let q = [Quat::IDENTITY; 4];
+    /// let mut m = [Mat3::ZERO; 4];
+    /// Batch::best().quats_to_mat3(&q, &mut m).unwrap();
+    /// assert_eq!(m[3], Mat3::IDENTITY);
+    /// ```
+    pub fn quats_to_mat3<T: BatchReal>(
+        self,
+        q: &[Quaternion<T>],
+        out: &mut [Matrix3<T>],
+    ) -> Result<(), Error> {
+        check_len("quats_to_mat3: output matrices vs quaternions", q.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(|q: &[Quaternion<T>], o: &mut [Matrix3<T>]| (k.to_mat3)(q, o), [q], out);
+        Ok(())
+    }
+
+    /// Writes the unit quaternion of each rotation matrix, as [`Quaternion::from_mat3`]
+    /// (Shepperd's method; precondition: rotation matrices).
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Mat3, Quat};
+    /// let m = [Quat::from_rotation_x(2.0).to_mat3(); 3];
+    /// let mut q = [Quat::IDENTITY; 3];
+    /// Batch::best().mat3_to_quats(&m, &mut q).unwrap();
+    /// assert!(q[2].rotation_eq(Quat::from_rotation_x(2.0), 1e-5));
+    /// ```
+    pub fn mat3_to_quats<T: BatchReal>(
+        self,
+        m: &[Matrix3<T>],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("mat3_to_quats: output quaternions vs matrices", m.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(|m: &[Matrix3<T>], o: &mut [Quaternion<T>]| (k.from_mat3)(m, o), [m], out);
+        Ok(())
+    }
+
+    /// Writes `Quaternion::from_euler(seq, angles[i])` to `out[i]`: Euler angles (radians, in
+    /// the order of the sequence's letters) to quaternions.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, EulerSeq, Quat};
+    /// let angles = [[0.1f32, 0.2, 0.3]; 10];
+    /// let mut q = [Quat::IDENTITY; 10];
+    /// Batch::best().euler_to_quats(EulerSeq::XYZ, &angles, &mut q).unwrap();
+    /// assert!(q[9].abs_diff_eq(Quat::from_euler(EulerSeq::XYZ, [0.1, 0.2, 0.3]), 1e-6));
+    /// ```
+    pub fn euler_to_quats<T: BatchReal>(
+        self,
+        seq: EulerSeq,
+        angles: &[[T; 3]],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("euler_to_quats: output quaternions vs angle triples", angles.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(|a: &[[T; 3]], o: &mut [Quaternion<T>]| (k.euler_to_quats)(seq, a, o), [angles], out);
+        Ok(())
+    }
+}
+
+/// [`Batch::rotate_vectors`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat, Vec3};
+/// let mut v = [Vec3::Z; 10];
+/// batch::rotate_vectors(Quat::IDENTITY, &mut v);
+/// assert_eq!(v[9], Vec3::Z);
+/// ```
+pub fn rotate_vectors<T: BatchReal>(q: Quaternion<T>, v: &mut [Vector3<T>]) {
+    Batch::best().rotate_vectors(q, v)
+}
+
+/// [`Batch::rotate_vectors_into`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat, Vec3};
+/// let mut out = [Vec3::ZERO; 2];
+/// batch::rotate_vectors_into(Quat::IDENTITY, &[Vec3::X, Vec3::Y], &mut out).unwrap();
+/// assert_eq!(out, [Vec3::X, Vec3::Y]);
+/// ```
+pub fn rotate_vectors_into<T: BatchReal>(
+    q: Quaternion<T>,
+    v: &[Vector3<T>],
+    out: &mut [Vector3<T>],
+) -> Result<(), Error> {
+    Batch::best().rotate_vectors_into(q, v, out)
+}
+
+/// [`Batch::rotate_each`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat, Vec3};
+/// let mut out = [Vec3::ZERO; 1];
+/// batch::rotate_each(&[Quat::IDENTITY], &[Vec3::X], &mut out).unwrap();
+/// assert_eq!(out[0], Vec3::X);
+/// ```
+pub fn rotate_each<T: BatchReal>(
+    q: &[Quaternion<T>],
+    v: &[Vector3<T>],
+    out: &mut [Vector3<T>],
+) -> Result<(), Error> {
+    Batch::best().rotate_each(q, v, out)
+}
+
+/// [`Batch::mul_pairs`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::mul_pairs(&[Quat::IDENTITY], &[Quat::IDENTITY], &mut out).unwrap();
+/// assert_eq!(out[0], Quat::IDENTITY);
+/// ```
+pub fn mul_pairs<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().mul_pairs(a, b, out)
+}
+
+/// [`Batch::slerp_pairs`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::slerp_pairs(&[Quat::IDENTITY], &[Quat::IDENTITY], 0.3, &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::IDENTITY, 1e-7));
+/// ```
+pub fn slerp_pairs<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: T,
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().slerp_pairs(a, b, t, out)
+}
+
+/// [`Batch::slerp_pairs_each`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::slerp_pairs_each(&[Quat::IDENTITY], &[Quat::IDENTITY], &[0.3], &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::IDENTITY, 1e-7));
+/// ```
+pub fn slerp_pairs_each<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: &[T],
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().slerp_pairs_each(a, b, t, out)
+}
+
+/// [`Batch::nlerp_pairs`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::nlerp_pairs(&[Quat::IDENTITY], &[Quat::IDENTITY], 0.3, &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::IDENTITY, 1e-7));
+/// ```
+pub fn nlerp_pairs<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: T,
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().nlerp_pairs(a, b, t, out)
+}
+
+/// [`Batch::nlerp_pairs_each`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::nlerp_pairs_each(&[Quat::IDENTITY], &[Quat::IDENTITY], &[0.3], &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::IDENTITY, 1e-7));
+/// ```
+pub fn nlerp_pairs_each<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: &[T],
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().nlerp_pairs_each(a, b, t, out)
+}
+
+/// [`Batch::quats_to_mat3`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Mat3, Quat};
+/// let mut m = [Mat3::ZERO; 1];
+/// batch::quats_to_mat3(&[Quat::IDENTITY], &mut m).unwrap();
+/// assert_eq!(m[0], Mat3::IDENTITY);
+/// ```
+pub fn quats_to_mat3<T: BatchReal>(q: &[Quaternion<T>], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+    Batch::best().quats_to_mat3(q, out)
+}
+
+/// [`Batch::mat3_to_quats`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Mat3, Quat};
+/// let mut q = [Quat::ZERO; 1];
+/// batch::mat3_to_quats(&[Mat3::IDENTITY], &mut q).unwrap();
+/// assert_eq!(q[0], Quat::IDENTITY);
+/// ```
+pub fn mat3_to_quats<T: BatchReal>(m: &[Matrix3<T>], out: &mut [Quaternion<T>]) -> Result<(), Error> {
+    Batch::best().mat3_to_quats(m, out)
+}
+
+/// [`Batch::euler_to_quats`] on the best backend.
+///
+/// ```
+/// use putar::{batch, EulerSeq, Quat};
+/// let mut q = [Quat::ZERO; 1];
+/// batch::euler_to_quats(EulerSeq::ZYX, &[[0.0f32; 3]], &mut q).unwrap();
+/// assert!(q[0].abs_diff_eq(Quat::IDENTITY, 1e-7));
+/// ```
+pub fn euler_to_quats<T: BatchReal>(
+    seq: EulerSeq,
+    angles: &[[T; 3]],
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().euler_to_quats(seq, angles, out)
+}

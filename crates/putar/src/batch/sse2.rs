@@ -1,0 +1,423 @@
+//! SSE2 kernels (x86-64 baseline): 4 lanes of `f32` (`__m128`) and 2 lanes of `f64` (`__m128d`).
+//!
+//! SSE2 is part of the x86-64 baseline, so these paths are always available there. Loads and
+//! stores go through raw pointers into slices whose lengths are asserted first; each `unsafe`
+//! block says why it is in bounds.
+#![allow(unsafe_code)]
+
+use super::lanes::Lanes;
+use crate::{Matrix3, Quaternion, Vector3};
+use core::arch::x86_64::*;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Runs SSE2 intrinsics.
+macro_rules! sse {
+    ($e:expr) => {
+        // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU runs these
+        // instructions; the intrinsics here only compute on registers (no memory access).
+        unsafe { $e }
+    };
+}
+
+/// Four `f32` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F32x4(__m128);
+/// Two `f64` lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F64x2(__m128d);
+
+/// `_mm_shuffle_ps` immediate: lanes i0, i1 from the first operand, i2, i3 from the second.
+pub(crate) const fn sh(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
+    i0 | (i1 << 2) | (i2 << 4) | (i3 << 6)
+}
+
+macro_rules! ops {
+    ($t:ident, $add:ident, $sub:ident, $mul:ident, $div:ident, $xor:ident, $splat:ident, $neg0:expr) => {
+        impl Add for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                $t(sse!($add(self.0, o.0)))
+            }
+        }
+        impl Sub for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                $t(sse!($sub(self.0, o.0)))
+            }
+        }
+        impl Mul for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                $t(sse!($mul(self.0, o.0)))
+            }
+        }
+        impl Div for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: Self) -> Self {
+                $t(sse!($div(self.0, o.0)))
+            }
+        }
+        impl Neg for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                $t(sse!($xor(self.0, $splat($neg0))))
+            }
+        }
+    };
+}
+
+ops!(F32x4, _mm_add_ps, _mm_sub_ps, _mm_mul_ps, _mm_div_ps, _mm_xor_ps, _mm_set1_ps, -0.0f32);
+ops!(F64x2, _mm_add_pd, _mm_sub_pd, _mm_mul_pd, _mm_div_pd, _mm_xor_pd, _mm_set1_pd, -0.0f64);
+
+/// The 4×4 transpose used for quaternions and matrix rows (its own inverse).
+#[inline(always)]
+fn transpose4(r0: __m128, r1: __m128, r2: __m128, r3: __m128) -> [__m128; 4] {
+    sse!({
+        let t0 = _mm_unpacklo_ps(r0, r1);
+        let t1 = _mm_unpacklo_ps(r2, r3);
+        let t2 = _mm_unpackhi_ps(r0, r1);
+        let t3 = _mm_unpackhi_ps(r2, r3);
+        [
+            _mm_shuffle_ps::<{ sh(0, 1, 0, 1) }>(t0, t1),
+            _mm_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t0, t1),
+            _mm_shuffle_ps::<{ sh(0, 1, 0, 1) }>(t2, t3),
+            _mm_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t2, t3),
+        ]
+    })
+}
+
+impl Lanes for F32x4 {
+    type S = f32;
+    const N: usize = 4;
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        F32x4(sse!(_mm_set1_ps(x)))
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        self * b + c
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x4(sse!(_mm_sqrt_ps(self.0)))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x4(sse!(_mm_andnot_ps(_mm_set1_ps(-0.0), self.0)))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> Self {
+        F32x4(sse!(_mm_cmplt_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> Self {
+        F32x4(sse!(_mm_cmple_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self {
+        F32x4(sse!(_mm_cmpeq_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        F32x4(sse!(_mm_and_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        F32x4(sse!(_mm_or_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn xor(self, o: Self) -> Self {
+        F32x4(sse!(_mm_xor_ps(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn select(m: Self, a: Self, b: Self) -> Self {
+        F32x4(sse!(_mm_or_ps(_mm_and_ps(m.0, a.0), _mm_andnot_ps(m.0, b.0))))
+    }
+    #[inline(always)]
+    fn any(m: Self) -> bool {
+        sse!(_mm_movemask_ps(m.0)) != 0
+    }
+    #[inline(always)]
+    fn round(self) -> Self {
+        // cvtps2dq rounds with the MXCSR mode, which is round-to-nearest-even in Rust programs.
+        F32x4(sse!(_mm_cvtepi32_ps(_mm_cvtps_epi32(self.0))))
+    }
+    #[inline(always)]
+    fn load(s: &[f32]) -> Self {
+        assert!(s.len() >= 4);
+        // SAFETY: four f32 are in bounds (asserted); loadu has no alignment requirement.
+        F32x4(unsafe { _mm_loadu_ps(s.as_ptr()) })
+    }
+    #[inline(always)]
+    fn load_vec3(v: &[Vector3<f32>]) -> [Self; 3] {
+        assert!(v.len() >= 4);
+        let p = v.as_ptr() as *const f32;
+        // SAFETY: Vector3<f32> is repr(C) of three f32, so 4 vectors are 12 contiguous f32 in
+        // bounds (asserted); unaligned loads.
+        let (a, b, c) = unsafe { (_mm_loadu_ps(p), _mm_loadu_ps(p.add(4)), _mm_loadu_ps(p.add(8))) };
+        let [x, y, z] = sse!(deinterleave3_body!(_mm_shuffle_ps, a, b, c));
+        [F32x4(x), F32x4(y), F32x4(z)]
+    }
+    #[inline(always)]
+    fn store_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
+        assert!(out.len() >= 4);
+        let [a, b, c] = sse!(interleave3_body!(_mm_shuffle_ps, r[0].0, r[1].0, r[2].0));
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 12 f32 in bounds of the exclusively borrowed slice (asserted); unaligned stores.
+        unsafe {
+            _mm_storeu_ps(p, a);
+            _mm_storeu_ps(p.add(4), b);
+            _mm_storeu_ps(p.add(8), c);
+        }
+    }
+    #[inline(always)]
+    fn load_quat(q: &[Quaternion<f32>]) -> [Self; 4] {
+        assert!(q.len() >= 4);
+        let p = q.as_ptr() as *const f32;
+        // SAFETY: Quaternion<f32> is repr(C) of four f32; 16 f32 in bounds (asserted).
+        let r = unsafe {
+            [_mm_loadu_ps(p), _mm_loadu_ps(p.add(4)), _mm_loadu_ps(p.add(8)), _mm_loadu_ps(p.add(12))]
+        };
+        transpose4(r[0], r[1], r[2], r[3]).map(F32x4)
+    }
+    #[inline(always)]
+    fn store_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 4);
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 16 f32 in bounds of the exclusive slice (asserted).
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm_storeu_ps(p.add(4 * k), *row);
+            }
+        }
+    }
+    #[inline(always)]
+    fn load_mat3(m: &[Matrix3<f32>]) -> [Self; 9] {
+        assert!(m.len() >= 4);
+        let p = m.as_ptr() as *const f32;
+        // SAFETY: Matrix3<f32> is repr(C) of nine f32; matrix k spans f32 9k..9k+9, k < 4, all
+        // in bounds (asserted). Each load reads 4 f32 inside one matrix.
+        let (lo, hi, last) = unsafe {
+            let lo = [0, 1, 2, 3].map(|k| _mm_loadu_ps(p.add(9 * k)));
+            let hi = [0, 1, 2, 3].map(|k| _mm_loadu_ps(p.add(9 * k + 4)));
+            let last = [0, 1, 2, 3].map(|k| *p.add(9 * k + 8));
+            (lo, hi, last)
+        };
+        let a = transpose4(lo[0], lo[1], lo[2], lo[3]);
+        let b = transpose4(hi[0], hi[1], hi[2], hi[3]);
+        let c = sse!(_mm_set_ps(last[3], last[2], last[1], last[0]));
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c].map(F32x4)
+    }
+    #[inline(always)]
+    fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
+        assert!(out.len() >= 4);
+        let a = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let b = transpose4(r[4].0, r[5].0, r[6].0, r[7].0);
+        let mut last = [0.0f32; 4];
+        // SAFETY: `last` holds 4 f32.
+        unsafe { _mm_storeu_ps(last.as_mut_ptr(), r[8].0) };
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: matrix k spans f32 9k..9k+9 of the exclusive slice, k < 4 (asserted); the
+        // three writes per matrix cover 9k..9k+4, 9k+4..9k+8 and 9k+8.
+        unsafe {
+            for k in 0..4 {
+                _mm_storeu_ps(p.add(9 * k), a[k]);
+                _mm_storeu_ps(p.add(9 * k + 4), b[k]);
+                *p.add(9 * k + 8) = last[k];
+            }
+        }
+    }
+}
+
+/// Three registers holding 4 xyz vectors (x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3) → x, y, z.
+/// Works per 128-bit lane, so the AVX path reuses the same shuffle pattern.
+macro_rules! deinterleave3_body {
+    ($shuf:ident, $a:expr, $b:expr, $c:expr) => {{
+        let (a, b, c) = ($a, $b, $c);
+        let t1 = $shuf::<{ sh(2, 2, 1, 1) }>(b, c);
+        let x = $shuf::<{ sh(0, 3, 0, 2) }>(a, t1);
+        let ya = $shuf::<{ sh(1, 1, 0, 0) }>(a, b);
+        let yb = $shuf::<{ sh(3, 3, 2, 2) }>(b, c);
+        let y = $shuf::<{ sh(0, 2, 0, 2) }>(ya, yb);
+        let za = $shuf::<{ sh(2, 2, 1, 1) }>(a, b);
+        let z = $shuf::<{ sh(0, 2, 0, 3) }>(za, c);
+        [x, y, z]
+    }};
+}
+/// Inverse of `deinterleave3_body`.
+macro_rules! interleave3_body {
+    ($shuf:ident, $x:expr, $y:expr, $z:expr) => {{
+        let (x, y, z) = ($x, $y, $z);
+        let a =
+            $shuf::<{ sh(0, 2, 0, 2) }>($shuf::<{ sh(0, 0, 0, 0) }>(x, y), $shuf::<{ sh(0, 0, 1, 1) }>(z, x));
+        let b =
+            $shuf::<{ sh(0, 2, 0, 2) }>($shuf::<{ sh(1, 1, 1, 1) }>(y, z), $shuf::<{ sh(2, 2, 2, 2) }>(x, y));
+        let c =
+            $shuf::<{ sh(0, 2, 0, 2) }>($shuf::<{ sh(2, 2, 3, 3) }>(z, x), $shuf::<{ sh(3, 3, 3, 3) }>(y, z));
+        [a, b, c]
+    }};
+}
+pub(crate) use {deinterleave3_body, interleave3_body};
+
+impl Lanes for F64x2 {
+    type S = f64;
+    const N: usize = 2;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        F64x2(sse!(_mm_set1_pd(x)))
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        self * b + c
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x2(sse!(_mm_sqrt_pd(self.0)))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F64x2(sse!(_mm_andnot_pd(_mm_set1_pd(-0.0), self.0)))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> Self {
+        F64x2(sse!(_mm_cmplt_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> Self {
+        F64x2(sse!(_mm_cmple_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self {
+        F64x2(sse!(_mm_cmpeq_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        F64x2(sse!(_mm_and_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        F64x2(sse!(_mm_or_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn xor(self, o: Self) -> Self {
+        F64x2(sse!(_mm_xor_pd(self.0, o.0)))
+    }
+    #[inline(always)]
+    fn select(m: Self, a: Self, b: Self) -> Self {
+        F64x2(sse!(_mm_or_pd(_mm_and_pd(m.0, a.0), _mm_andnot_pd(m.0, b.0))))
+    }
+    #[inline(always)]
+    fn any(m: Self) -> bool {
+        sse!(_mm_movemask_pd(m.0)) != 0
+    }
+    #[inline(always)]
+    fn round(self) -> Self {
+        F64x2(sse!(_mm_cvtepi32_pd(_mm_cvtpd_epi32(self.0))))
+    }
+    #[inline(always)]
+    fn load(s: &[f64]) -> Self {
+        assert!(s.len() >= 2);
+        // SAFETY: two f64 in bounds (asserted); unaligned load.
+        F64x2(unsafe { _mm_loadu_pd(s.as_ptr()) })
+    }
+    #[inline(always)]
+    fn load_vec3(v: &[Vector3<f64>]) -> [Self; 3] {
+        assert!(v.len() >= 2);
+        let p = v.as_ptr() as *const f64;
+        // SAFETY: 2 repr(C) vectors are 6 contiguous f64 in bounds (asserted).
+        let (a, b, c) = unsafe { (_mm_loadu_pd(p), _mm_loadu_pd(p.add(2)), _mm_loadu_pd(p.add(4))) };
+        [
+            F64x2(sse!(_mm_shuffle_pd::<0b10>(a, b))),
+            F64x2(sse!(_mm_shuffle_pd::<0b01>(a, c))),
+            F64x2(sse!(_mm_shuffle_pd::<0b10>(b, c))),
+        ]
+    }
+    #[inline(always)]
+    fn store_vec3(r: [Self; 3], out: &mut [Vector3<f64>]) {
+        assert!(out.len() >= 2);
+        let [x, y, z] = [r[0].0, r[1].0, r[2].0];
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 6 f64 in bounds of the exclusive slice (asserted).
+        unsafe {
+            _mm_storeu_pd(p, _mm_shuffle_pd::<0b00>(x, y));
+            _mm_storeu_pd(p.add(2), _mm_shuffle_pd::<0b10>(z, x));
+            _mm_storeu_pd(p.add(4), _mm_shuffle_pd::<0b11>(y, z));
+        }
+    }
+    #[inline(always)]
+    fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
+        assert!(q.len() >= 2);
+        let p = q.as_ptr() as *const f64;
+        // SAFETY: 2 repr(C) quaternions are 8 contiguous f64 in bounds (asserted).
+        let (a0, a1, b0, b1) = unsafe {
+            (_mm_loadu_pd(p), _mm_loadu_pd(p.add(2)), _mm_loadu_pd(p.add(4)), _mm_loadu_pd(p.add(6)))
+        };
+        [
+            F64x2(sse!(_mm_unpacklo_pd(a0, b0))),
+            F64x2(sse!(_mm_unpackhi_pd(a0, b0))),
+            F64x2(sse!(_mm_unpacklo_pd(a1, b1))),
+            F64x2(sse!(_mm_unpackhi_pd(a1, b1))),
+        ]
+    }
+    #[inline(always)]
+    fn store_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
+        assert!(out.len() >= 2);
+        let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 8 f64 in bounds of the exclusive slice (asserted).
+        unsafe {
+            _mm_storeu_pd(p, _mm_unpacklo_pd(x, y));
+            _mm_storeu_pd(p.add(2), _mm_unpacklo_pd(z, w));
+            _mm_storeu_pd(p.add(4), _mm_unpackhi_pd(x, y));
+            _mm_storeu_pd(p.add(6), _mm_unpackhi_pd(z, w));
+        }
+    }
+    #[inline(always)]
+    fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
+        assert!(m.len() >= 2);
+        let a = m[0].to_cols_flat();
+        let b = m[1].to_cols_flat();
+        core::array::from_fn(|k| F64x2(sse!(_mm_set_pd(b[k], a[k]))))
+    }
+    #[inline(always)]
+    fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
+        assert!(out.len() >= 2);
+        let mut a = [0.0f64; 9];
+        let mut b = [0.0f64; 9];
+        for k in 0..9 {
+            let mut pair = [0.0f64; 2];
+            // SAFETY: `pair` holds two f64.
+            unsafe { _mm_storeu_pd(pair.as_mut_ptr(), r[k].0) };
+            a[k] = pair[0];
+            b[k] = pair[1];
+        }
+        out[0] = Matrix3::from_cols_flat(a);
+        out[1] = Matrix3::from_cols_flat(b);
+    }
+}
+
+impl<T: crate::Real> Matrix3<T> {
+    /// The nine entries in memory (column-major) order.
+    #[inline(always)]
+    pub(crate) fn to_cols_flat(self) -> [T; 9] {
+        let (a, b, c) = (self.x_axis, self.y_axis, self.z_axis);
+        [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
+    }
+    /// From nine entries in memory (column-major) order.
+    #[inline(always)]
+    pub(crate) fn from_cols_flat(e: [T; 9]) -> Self {
+        Matrix3::from_cols(
+            Vector3::new(e[0], e[1], e[2]),
+            Vector3::new(e[3], e[4], e[5]),
+            Vector3::new(e[6], e[7], e[8]),
+        )
+    }
+}
+
+super::entry_points!(super::F32x4, super::F64x2, "sse2");
