@@ -33,4 +33,4 @@ demo-web: wasm
 ## Browser test: page, wasm, input, rendering, native replay comparison, screenshot.
 test-web: wasm
 	$(CARGO) build --release -p putar-wasm --example replay
-	cd web && node --test test/
+	cd web && node --test test/*.test.mjs

@@ -181,6 +181,18 @@ describe('putar camera demo in Chromium', () => {
     assert.ok(maxAbsDiff(web.character, native.character) <= 1e-4, `${web.character} vs ${native.character}`);
     assert.ok(maxAbsDiff(web.position, native.position) <= 1e-4, `${web.position} vs ${native.position}`);
     assert.ok(Math.abs(web.distance - native.distance) <= 1e-5, `${web.distance} vs ${native.distance}`);
+    // The panel's Unity and Unreal Euler angles are the module's, to the printed 3 decimals.
+    const panelAngles = (title) => {
+      const lines = web.text.split('\n');
+      const i = lines.findIndex((l) => l.startsWith(title));
+      assert.ok(i >= 0, `no ${title} in the panel:\n${web.text}`);
+      return lines[i + 1].trim().split(/°\s*/).filter(Boolean).map(Number);
+    };
+    const close360 = (a, b) => { const d = Math.abs(a - b) % 360; return Math.min(d, 360 - d) < 2e-3; };
+    const unity = panelAngles('Unity eulerAngles');
+    const unreal = panelAngles('Unreal FRotator');
+    assert.ok(unity.every((v, i) => close360(v, native.unity[i])), `Unity ${unity} vs ${native.unity}`);
+    assert.ok(unreal.every((v, i) => close360(v, native.unreal[i])), `Unreal ${unreal} vs ${native.unreal}`);
     // The inputs did something: the character walked and the camera turned and zoomed.
     assert.ok(Math.hypot(web.character[0], web.character[2]) > 3, `character at ${web.character}`);
     assert.ok(angleBetween(web.quat, [0, 0, 0, 1]) > 0.3);

@@ -37,9 +37,34 @@ fn main() {
     let t = demo.target_orientation();
     let p = demo.camera_position();
     let c = demo.character_position();
+    let unity = putar::convention::unity::euler_angles(putar_wasm::engines::unity_camera(q));
+    let unreal = putar::convention::unreal::Rotator::from_quat(putar_wasm::engines::unreal_camera(q));
     println!(
-        "{{\"quat\":[{:e},{:e},{:e},{:e}],\"target\":[{:e},{:e},{:e},{:e}],\"position\":[{:e},{:e},{:e}],\"character\":[{:e},{:e},{:e}],\"distance\":{:e},\"time\":{:e},\"eulerMode\":{}}}",
-        q.x, q.y, q.z, q.w, t.x, t.y, t.z, t.w, p.x, p.y, p.z, c.x, c.y, c.z,
-        demo.distance(), demo.time(), demo.swing() == putar_wasm::demo::Swing::NaiveEuler
+        "{{\"quat\":[{:e},{:e},{:e},{:e}],\"target\":[{:e},{:e},{:e},{:e}],\"position\":[{:e},{:e},{:e}],\
+         \"character\":[{:e},{:e},{:e}],\"distance\":{:e},\"time\":{:e},\"eulerMode\":{},\
+         \"unity\":[{:e},{:e},{:e}],\"unreal\":[{:e},{:e},{:e}]}}",
+        q.x,
+        q.y,
+        q.z,
+        q.w,
+        t.x,
+        t.y,
+        t.z,
+        t.w,
+        p.x,
+        p.y,
+        p.z,
+        c.x,
+        c.y,
+        c.z,
+        demo.distance(),
+        demo.time(),
+        demo.swing() == putar_wasm::demo::Swing::NaiveEuler,
+        unity.x,
+        unity.y,
+        unity.z,
+        unreal.pitch,
+        unreal.yaw,
+        unreal.roll
     );
 }

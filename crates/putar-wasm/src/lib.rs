@@ -15,6 +15,6 @@
 //! ```
 
 pub mod demo;
-mod engines;
+pub mod engines;
 pub mod exports;
 pub mod script;
