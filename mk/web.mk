@@ -5,7 +5,7 @@ WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/release/putar_wasm.wasm
 WEB_PORT ?= 8080
 
-.PHONY: deps-web wasm demo-web test-web
+.PHONY: deps-web wasm demo-web test-web web-screenshot
 
 DEPS_TARGETS += deps-web
 TEST_TARGETS += test-web
@@ -34,3 +34,8 @@ demo-web: wasm
 test-web: wasm
 	$(CARGO) build --release -p putar-wasm --example replay
 	cd web && node --test test/*.test.mjs
+
+## Refresh the README's screenshot (docs/demo.png) from the browser test's capture.
+web-screenshot: test-web
+	mkdir -p docs
+	cp target/web/screenshot.png docs/demo.png

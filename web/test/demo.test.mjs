@@ -317,16 +317,20 @@ describe('putar camera demo in Chromium', () => {
   });
 
   test('a screenshot of a swing is saved under target/web/', async () => {
+    // Look steeply down, walk, then press "look at" in naive Euler mode: the red slerp arc and
+    // the cyan Euler path between the same two orientations are both on screen.
     await reset();
-    await drag(-120, 20);
-    await step(1 / 60, 30);
+    await drag(-200, 150);
+    await step(1 / 60, 200);
     await page.keyboard.down('KeyW');
-    await step(1 / 60, 40);
+    await step(1 / 60, 50);
     await page.keyboard.up('KeyW');
+    await page.locator('#euler').click();
     await page.locator('#lookat').click();
-    await step(1 / 60, 5);
+    const s = await step(1 / 60, 6);
+    assert.ok(s.eulerMode && s.swing > 0.5, `swing ${s.swing}`);
     const p = await pixels();
-    assert.ok(p.red > 300);
+    assert.ok(p.red > 300 && p.cyan > 300, `red ${p.red}, cyan ${p.cyan}`);
     mkdirSync(SHOT_DIR, { recursive: true });
     const file = join(SHOT_DIR, 'screenshot.png');
     const png = await page.screenshot({ path: file });
