@@ -38,6 +38,7 @@ pub mod batch;
 pub mod camera;
 mod construct;
 pub mod convention;
+mod davenport;
 mod decompose;
 mod error;
 mod euler;
