@@ -146,6 +146,8 @@ fn gltf_node_rotations_are_checked_and_normalized() {
 // ---------------------------------------------------------------- Unity
 
 #[test]
+// 0.7071068 is the value Unity prints, not an approximation of a constant we mean to use.
+#[allow(clippy::approx_constant)]
 fn unity_euler_known_values() {
     let q = unity::euler(90.0f32, 0.0, 0.0);
     assert!(q.abs_diff_eq(Quat::from_xyzw(0.7071068, 0.0, 0.0, 0.7071068), 1e-7), "{q:?}");
