@@ -163,7 +163,7 @@ fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     let o = w.as_slice_mut()?;
     py.allow_threads(|| {
         for_each_out::<9, _>(o, |i, o| {
-            let r = quat_at(q, i).to_mat3().to_rows();
+            let r = quat_at(q, i).to_mat3_homogeneous().to_rows();
             *o = [r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]];
         })
     });
@@ -337,15 +337,14 @@ fn compose<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>) -> PyResult<Out<'py>>
     let a = data(&p, 4, "p")?;
     let b = data(&q, 4, "q")?;
     let (na, nb) = (a.len() / 4, b.len() / 4);
-    let n = if na == 1 { nb } else { na };
     if !(na == nb || na == 1 || nb == 1) {
         return Err(PyValueError::new_err("compose: item counts do not broadcast"));
     }
-    let shape = if na >= nb { p.shape().to_vec() } else { q.shape().to_vec() };
+    // The side with one item broadcasts (an empty side gives an empty result).
+    let shape = if na == 1 && nb != 1 { q.shape().to_vec() } else { p.shape().to_vec() };
     let out = new_out(py, &shape);
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
-    let _ = n;
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
             let x = quat_at(a, if na == 1 { 0 } else { i });
@@ -555,6 +554,73 @@ fn align_vectors<'py>(
     Ok((q, fit.rssd, sens))
 }
 
+/// Davenport angles → quaternions: axes (ma, n, 3) unit and checked by the caller, ma = 1 or m;
+/// angles (m, n) radians.
+#[pyfunction]
+fn from_davenport<'py>(py: Python<'py>, axes: Arr<'py>, angles: Arr<'py>, extrinsic: bool) -> PyResult<Out<'py>> {
+    let ax = data(&axes, 3, "axes")?;
+    let an = data(&angles, 1, "angles")?;
+    let sh = angles.shape();
+    if sh.len() != 2 || axes.shape().len() != 3 || axes.shape()[1] != sh[1] || sh[1] == 0 || sh[1] > 3 {
+        return Err(PyValueError::new_err("from_davenport: expected axes (m, n, 3) and angles (m, n)"));
+    }
+    let (m, n) = (sh[0], sh[1]);
+    let ma = axes.shape()[0];
+    if !(ma == 1 || ma == m) {
+        return Err(PyValueError::new_err("from_davenport: axes do not broadcast"));
+    }
+    let out = new_out(py, &[m, 4]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let j = if ma == 1 { 0 } else { i };
+            let mut axv = [DVec3::ZERO; 3];
+            for (k, a) in axv.iter_mut().enumerate().take(n) {
+                *a = vec_at(ax, j * n + k);
+            }
+            put_quat(o, DQuat::from_davenport(&axv[..n], &an[i * n..(i + 1) * n], extrinsic))
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Quaternions (m, 4) → Davenport angles (m, 3) times `scale` about axes (ma, 3, 3) (unit,
+/// ma = 1 or m), and whether any was in gimbal lock.
+#[pyfunction]
+fn as_davenport<'py>(
+    py: Python<'py>,
+    quat: Arr<'py>,
+    axes: Arr<'py>,
+    extrinsic: bool,
+    scale: f64,
+) -> PyResult<(Out<'py>, bool)> {
+    let q = data(&quat, 4, "quat")?;
+    let ax = data(&axes, 9, "axes")?;
+    let (m, ma) = (q.len() / 4, ax.len() / 9);
+    if !(ma == 1 || ma == m) {
+        return Err(PyValueError::new_err("as_davenport: axes do not broadcast"));
+    }
+    let out = new_out(py, &[m, 3]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let lock = std::sync::atomic::AtomicBool::new(false);
+    py.allow_threads(|| {
+        for_each_out::<3, _>(o, |i, o| {
+            let j = if ma == 1 { 0 } else { i };
+            let axv = [vec_at(ax, 3 * j), vec_at(ax, 3 * j + 1), vec_at(ax, 3 * j + 2)];
+            let (a, l) = quat_at(q, i).to_davenport(axv, extrinsic);
+            if l {
+                lock.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
+            *o = [a[0] * scale, a[1] * scale, a[2] * scale];
+        })
+    });
+    drop(w);
+    Ok((out, lock.into_inner()))
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -577,5 +643,7 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slerp, m)?)?;
     m.add_function(wrap_pyfunction!(mean, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    m.add_function(wrap_pyfunction!(from_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(as_davenport, m)?)?;
     Ok(())
 }

@@ -85,6 +85,29 @@ def _pad_seq(seq):
     return s
 
 
+def _check_order(order):
+    if order in ("e", "extrinsic"):
+        return True
+    if order in ("i", "intrinsic"):
+        return False
+    raise ValueError(
+        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' "
+        f"for intrinsic sequences, got {order}"
+    )
+
+
+def _check_shape(shape):
+    if shape is None:
+        return ()
+    if isinstance(shape, (int, np.integer)) and not isinstance(shape, bool):
+        return (int(shape),)
+    if isinstance(shape, tuple) and all(
+        isinstance(x, (int, np.integer)) and not isinstance(x, bool) for x in shape
+    ):
+        return tuple(int(x) for x in shape)
+    raise ValueError("`shape` must be an int or a tuple of ints or None.")
+
+
 def _as_rng(rng):
     if isinstance(rng, (np.random.Generator, np.random.RandomState)):
         return rng
@@ -114,9 +137,9 @@ class Rotation:
             q = np.array(q, dtype=np.float64, copy=True)
         self._quat = q
 
-    @classmethod
-    def _raw(cls, quat, single=None):
-        r = object.__new__(cls)
+    @staticmethod
+    def _raw(quat, single=None):
+        r = object.__new__(Rotation)
         if single is None:
             single = quat.ndim == 1
         if quat.ndim == 1:
@@ -129,15 +152,15 @@ class Rotation:
         return arr[0] if self._single else arr
 
     # ----------------------------------------------------------------- constructors
-    @classmethod
-    def from_quat(cls, quat, *, scalar_first=False):
+    @staticmethod
+    def from_quat(quat, *, scalar_first=False):
         """Initialize from quaternions (x, y, z, w; or w, x, y, z with ``scalar_first``),
         normalized. Shape ``(4,)`` gives a single rotation, ``(..., 4)`` an array of them.
         Raises ValueError for zero-norm (or NaN-norm) quaternions."""
-        return cls(quat, normalize=True, scalar_first=scalar_first)
+        return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
-    @classmethod
-    def from_matrix(cls, matrix, *, assume_valid=False):
+    @staticmethod
+    def from_matrix(matrix, *, assume_valid=False):
         """Initialize from rotation matrices ``(3, 3)`` or ``(..., 3, 3)``. Matrices that are
         not orthogonal are replaced by the nearest rotation (orthogonal polar factor); a
         non-positive determinant raises ValueError. ``assume_valid=True`` skips the checks."""
@@ -155,26 +178,26 @@ class Rotation:
             )
         if bad_fin >= 0:
             raise np.linalg.LinAlgError("SVD did not converge")
-        return cls._raw(q)
+        return Rotation._raw(q)
 
-    @classmethod
-    def from_rotvec(cls, rotvec, degrees=False):
+    @staticmethod
+    def from_rotvec(rotvec, degrees=False):
         """Initialize from rotation vectors (axis × angle), ``(3,)`` or ``(..., 3)``."""
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
-        return cls._raw(_putar.from_rotvec(_c(v), math.pi / 180 if degrees else 1.0))
+        return Rotation._raw(_putar.from_rotvec(_c(v), math.pi / 180 if degrees else 1.0))
 
-    @classmethod
-    def from_mrp(cls, mrp):
+    @staticmethod
+    def from_mrp(mrp):
         """Initialize from modified Rodrigues parameters ``(3,)`` or ``(..., 3)``."""
         v = _f64(mrp)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (..., 3), got {v.shape}")
-        return cls._raw(_putar.from_mrp(_c(v)))
+        return Rotation._raw(_putar.from_mrp(_c(v)))
 
-    @classmethod
-    def from_euler(cls, seq, angles, degrees=False):
+    @staticmethod
+    def from_euler(seq, angles, degrees=False):
         """Initialize from Euler angles. ``seq``: up to 3 letters, lowercase extrinsic
         ('xyz') or uppercase intrinsic ('XYZ'); ``angles`` shape ``(len(seq),)`` for one
         rotation or ``(..., len(seq))`` (a scalar or ``(N,)`` for a 1-letter sequence)."""
@@ -183,8 +206,6 @@ class Rotation:
         n = len(seq)
         if a.ndim == 0:
             a = a[None]
-        if n == 1 and a.ndim == 1 and a.shape[-1] != 1:
-            a = a[:, None]
         if a.shape[-1] != n:
             raise ValueError(
                 "Expected last dimension of `angles` to match number of sequence axes "
@@ -196,72 +217,59 @@ class Rotation:
             a = np.concatenate([a, pad], axis=-1)
             seq = _pad_seq(seq)
         q = _putar.from_euler(seq, _c(a), math.pi / 180 if degrees else 1.0)
-        return cls._raw(q, single)
+        return Rotation._raw(q, single)
 
-    @classmethod
-    def from_davenport(cls, axes, order, angles, degrees=False):
-        """Initialize from Davenport angles about 1 to 3 given axes (consecutive axes must
-        be orthogonal); ``order`` is 'e' (extrinsic) or 'i' (intrinsic)."""
+    @staticmethod
+    def from_davenport(axes, order, angles, degrees=False):
+        """Initialize from Davenport angles about 1 to 3 axes ``(n, 3)`` or ``(..., n, 3)``
+        (consecutive axes must be orthogonal); ``order`` is 'e'/'extrinsic' or
+        'i'/'intrinsic'; ``angles`` shape ``(n,)`` or ``(..., n)`` (broadcast with the axes)."""
+        extrinsic = _check_order(order)
         ax = _f64(axes)
-        if order not in ("e", "extrinsic", "i", "intrinsic"):
-            raise ValueError(
-                f"order should be 'e'/'extrinsic' or 'i'/'intrinsic', got {order}"
-            )
-        extrinsic = order in ("e", "extrinsic")
+        if ax.ndim == 0 or ax.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
         if ax.ndim == 1:
             ax = ax[None, :]
-        if ax.shape[-1] != 3:
-            raise ValueError("Axes must be vectors of length 3.")
-        if ax.ndim > 2:
-            raise ValueError(f"Expected axes to be of shape (N, 3), got {ax.shape}")
-        n = ax.shape[0]
-        if n < 1 or n > 3:
-            raise ValueError(f"Expected up to 3 axes, got {n}")
-        norms = np.linalg.norm(ax, axis=-1)
-        ax = ax / norms[:, None]
-        for i in range(n - 1):
-            if abs(float(ax[i] @ ax[i + 1])) > 1e-7:
-                raise ValueError("Consecutive axes must be orthogonal.")
         a = _f64(angles)
         if a.ndim == 0:
             a = a[None]
-        if n == 1 and a.ndim == 1 and a.shape[-1] != 1:
-            a = a[:, None]
-        if a.shape[-1] != n:
-            raise ValueError(
-                "Expected `angles` to match number of axes, got "
-                f"{a.shape[-1]} angles and {n} axes."
-            )
-        single = a.ndim == 1
+        n = ax.shape[-2]
+        if n < 1 or n > 3:
+            raise ValueError(f"Expected up to 3 axes, got {n}")
+        ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+        bad = np.zeros(ax.shape[:-2], dtype=bool)
+        for k in range(n - 1):
+            bad |= np.abs(np.sum(ax[..., k, :] * ax[..., k + 1, :], axis=-1)) > 1e-7
+        if np.any(bad):
+            raise ValueError("Consecutive axes must be orthogonal.")
         if degrees:
             a = np.deg2rad(a)
-        rv = a[..., :, None] * ax
-        parts = [cls.from_rotvec(rv[..., i, :]) for i in range(n)]
-        res = parts[0]
-        for p in parts[1:]:
-            res = (p * res) if extrinsic else (res * p)
-        q = res.as_quat()
-        return cls._raw(q[0] if single and q.ndim > 1 else q, single)
+        if not _broadcastable(ax.shape[:-1], a.shape) or ax.shape[-2] != a.shape[-1]:
+            raise ValueError(
+                f"Expected `angles` to match number of axes, got {a.shape} angles "
+                f"and {ax.shape} axes."
+            )
+        lead = np.broadcast_shapes(ax.shape[:-2], a.shape[:-1])
+        axb = _c(np.broadcast_to(ax, lead + (n, 3)).reshape(-1, n, 3)) if ax.shape[:-2] != () else _c(ax[None])
+        anb = _c(np.broadcast_to(a, lead + (n,)).reshape(-1, n))
+        q = _putar.from_davenport(axb, anb, extrinsic).reshape(lead + (4,))
+        return Rotation._raw(q)
 
-    @classmethod
-    def identity(cls, num=None, *, shape=None):
+    @staticmethod
+    def identity(num=None, *, shape=None):
         """The identity rotation: single (``num=None``), ``num`` of them, or ``shape``."""
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
         if num is not None:
             shape = (operator.index(num),)
-        elif shape is None:
-            shape = ()
-        elif isinstance(shape, (int, np.integer)):
-            shape = (int(shape),)
-        elif not (isinstance(shape, tuple) and all(isinstance(s, (int, np.integer)) for s in shape)):
-            raise ValueError("`shape` must be an int or a tuple of ints or None.")
+        else:
+            shape = _check_shape(shape)
         q = np.zeros(tuple(shape) + (4,))
         q[..., 3] = 1.0
-        return cls._raw(q)
+        return Rotation._raw(q)
 
-    @classmethod
-    def random(cls, num=None, rng=None, *, shape=None, random_state=None):
+    @staticmethod
+    def random(num=None, rng=None, *, shape=None, random_state=None):
         """Uniformly distributed random rotations (normalized Gaussian 4-vectors; the same
         stream as scipy for the same ``rng``)."""
         if num is not None and shape is not None:
@@ -280,25 +288,23 @@ class Rotation:
         if num is not None:
             size = (num, 4)
         elif shape is not None:
-            if isinstance(shape, (int, np.integer)):
-                shape = (int(shape),)
-            size = tuple(shape) + (4,)
+            size = _check_shape(shape) + (4,)
         else:
             size = (4,)
-        return cls(gen.normal(size=size), normalize=True, copy=False)
+        return Rotation(gen.normal(size=size), normalize=True, copy=False)
 
-    @classmethod
-    def concatenate(cls, rotations):
+    @staticmethod
+    def concatenate(rotations):
         """Concatenate a sequence of Rotation objects (single ones count as one each)."""
         if isinstance(rotations, Rotation):
-            return cls(rotations.as_quat(), normalize=False, copy=True)
+            return Rotation(rotations.as_quat(), normalize=False, copy=True)
         if not all(isinstance(x, Rotation) for x in rotations):
             raise TypeError("input must contain Rotation objects only")
         quats = np.concatenate([np.atleast_2d(x.as_quat()) for x in rotations])
-        return cls._raw(quats, False)
+        return Rotation._raw(quats, False)
 
-    @classmethod
-    def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
+    @staticmethod
+    def align_vectors(a, b, weights=None, return_sensitivity=False):
         """Estimate the rotation C minimising Σ wᵢ |aᵢ − C bᵢ|² (Wahba's problem).
 
         Returns ``(rotation, rssd)`` or ``(rotation, rssd, sensitivity)``. One pair, or one
@@ -350,20 +356,20 @@ class Rotation:
                 raise ValueError("Cannot align zero length primary vectors")
         if not (np.all(np.isfinite(a2)) and np.all(np.isfinite(b2))):
             q = np.full(4, np.nan)
-            res = (cls._raw(q), np.nan)
+            res = (Rotation._raw(q), np.nan)
             return res + (np.full((3, 3), np.nan),) if return_sensitivity else res
         q, rssd, sens = _putar.align_vectors(_c(a2), _c(b2), _c(w))
-        rot = cls._raw(q)
+        rot = Rotation._raw(q)
         if return_sensitivity:
             return rot, float(rssd), sens
         return rot, float(rssd)
 
-    @classmethod
-    def create_group(cls, group, axis="Z"):
+    @staticmethod
+    def create_group(group, axis="Z"):
         """The rotation group 'I', 'O', 'T', 'Dn' or 'Cn' (n ≥ 1) about ``axis``."""
         from ._groups import create_group
 
-        return create_group(cls, group, axis=axis)
+        return create_group(Rotation, group, axis=axis)
 
     # ----------------------------------------------------------------- conversions
     def as_quat(self, canonical=False, *, scalar_first=False):
@@ -399,10 +405,37 @@ class Rotation:
         return self._out(e)
 
     def as_davenport(self, axes, order, degrees=False, *, suppress_warnings=False):
-        """Davenport angles about three axes (axis 1 ⊥ axis 2 ⊥ axis 3)."""
-        from ._davenport import as_davenport
-
-        return as_davenport(self, axes, order, degrees, suppress_warnings)
+        """Davenport angles about ``axes`` ``(3, 3)`` or ``(..., 3, 3)`` (axis 1 ⊥ axis 2 ⊥
+        axis 3; broadcast with the rotations), in the order of the axes. At gimbal lock the
+        third angle is set to zero and a UserWarning is issued unless ``suppress_warnings``."""
+        extrinsic = _check_order(order)
+        ax = _f64(axes)
+        if ax.ndim < 2 or ax.shape[-2] != 3:
+            raise ValueError(f"Expected 3 axes, got {ax.shape}.")
+        if ax.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        qlead = self._quat.shape[:-1]
+        if not _broadcastable(ax.shape[:-2], qlead):
+            raise ValueError(
+                f"Expected `axes` to match number of rotations, got {ax.shape} axes "
+                f"and {self._quat.shape} rotations."
+            )
+        ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
+        d01 = np.sum(ax[..., 0, :] * ax[..., 1, :], axis=-1)
+        d12 = np.sum(ax[..., 1, :] * ax[..., 2, :], axis=-1)
+        if np.any((d01 >= 1e-7) | (d12 >= 1e-7)):
+            raise ValueError("Consecutive axes must be orthogonal.")
+        lead = np.broadcast_shapes(ax.shape[:-2], qlead)
+        qb = _c(np.broadcast_to(self._quat, lead + (4,)).reshape(-1, 4))
+        if ax.shape[:-2] == ():
+            axb = _c(ax[None])
+        else:
+            axb = _c(np.broadcast_to(ax, lead + (3, 3)).reshape(-1, 3, 3))
+        e, lock = _putar.as_davenport(qb, axb, extrinsic, 180 / math.pi if degrees else 1.0)
+        if lock and not suppress_warnings:
+            warnings.warn(_GIMBAL_MSG, UserWarning, stacklevel=2)
+        e = e.reshape(lead + (3,))
+        return self._out(e)
 
     # ----------------------------------------------------------------- operations
     def apply(self, vectors, inverse=False):
@@ -452,7 +485,7 @@ class Rotation:
                 )
             sh = np.broadcast_shapes(s1, s2)
             q = _putar.compose(_c(np.broadcast_to(self._quat, sh)), _c(np.broadcast_to(other._quat, sh)))
-        return type(self)._raw(q, self._single and other._single)
+        return Rotation._raw(q, self._single and other._single)
 
     def __pow__(self, n, modulus=None):
         """Rotation about the same axis by ``n`` times the angle (angle taken in [0, π])."""
@@ -474,11 +507,11 @@ class Rotation:
             q = self._quat.copy()
         else:
             q = _putar.power(self._quat, n)
-        return type(self)._raw(q, self._single)
+        return Rotation._raw(q, self._single)
 
     def inv(self):
         """The inverse rotations."""
-        return type(self)._raw(_putar.inv(self._quat), self._single)
+        return Rotation._raw(_putar.inv(self._quat), self._single)
 
     def magnitude(self):
         """Rotation angles in radians, in [0, π]."""
@@ -553,7 +586,7 @@ class Rotation:
         qm = _c(qm.reshape(g, -1, 4))
         wm = _c(wm.reshape(g, -1))
         res = _putar.mean(qm, wm).reshape(keep_shape + (4,))
-        return type(self)._raw(res)
+        return Rotation._raw(res)
 
     def reduce(self, left=None, right=None, return_indices=False):
         """Reduce each rotation by the groups ``left``/``right`` to its smallest-magnitude
@@ -588,8 +621,8 @@ class Rotation:
             raise IndexError("cannot do a non-empty take from an empty axes.")
         q = self._quat[indexer]
         if q.ndim == 1:
-            return type(self)._raw(q.copy(), True)
-        return type(self)._raw(np.array(q, copy=True), False)
+            return Rotation._raw(q.copy(), True)
+        return Rotation._raw(np.array(q, copy=True), False)
 
     def __setitem__(self, indexer, value):
         if self._single:
@@ -618,10 +651,10 @@ class Rotation:
         return (_rebuild, (type(self), self._quat, self._single))
 
     def __copy__(self):
-        return type(self)._raw(self._quat.copy(), self._single)
+        return Rotation._raw(self._quat.copy(), self._single)
 
     def __deepcopy__(self, memo):
-        return type(self)._raw(self._quat.copy(), self._single)
+        return Rotation._raw(self._quat.copy(), self._single)
 
     def __repr__(self):
         m = f"{self.as_matrix()!r}".splitlines()
@@ -630,7 +663,7 @@ class Rotation:
 
 
 def _rebuild(cls, quat, single):
-    return cls._raw(np.array(quat, dtype=np.float64, copy=True), single)
+    return Rotation._raw(np.array(quat, dtype=np.float64, copy=True), single)
 
 
 class Slerp:
