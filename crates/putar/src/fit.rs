@@ -1,12 +1,11 @@
-//! Fitting a rotation to data: Wahba's problem ("align vectors"), solved with Davenport's
-//! q-method (the dominant eigenvector of a symmetric 4×4 matrix), plus the closed-form
+//! Fitting a rotation to data: Wahba's problem ("align vectors"), solved with an SVD of the
+//! attitude profile matrix (one-sided Jacobi, Kabsch's reflection fix), plus the closed-form
 //! covariance ("sensitivity") of the estimate and the primary-vector (infinite weight) variant.
 //!
 //! Given pairs (aᵢ, bᵢ) and weights wᵢ, [`align_vectors`] finds the rotation C minimising
 //! Σ wᵢ |aᵢ − C bᵢ|², i.e. the rotation that carries the b's onto the a's. All arithmetic is
 //! done in f64 whatever the input precision.
 
-use crate::sym4::symmetric_eigen;
 use crate::{Error, Matrix3, Quaternion, Real, Vector3};
 
 /// The answer of [`align_vectors`].
@@ -24,7 +23,7 @@ pub struct Alignment<T: Real> {
 
 /// Solves Wahba's problem: the rotation C minimising Σ wᵢ |aᵢ − C bᵢ|² (weights default to 1).
 ///
-/// - Several pairs, all weights finite: Davenport's q-method. The result is the proper
+/// - Several pairs, all weights finite: SVD of B = Σ wᵢ aᵢ bᵢᵀ (Kabsch). The result is the proper
 ///   rotation (reflections are never returned), with [`Alignment::sensitivity`] set.
 /// - One pair, or exactly one infinite weight (the "primary" pair): the primary b is turned
 ///   onto the primary a exactly by the shortest arc (for antiparallel vectors: a half turn
@@ -106,7 +105,7 @@ pub fn align_vectors<T: Real>(
     let fit = if n == 1 || n_inf == 1 {
         align_primary(&a64, &b64, &w64, inf_idx)?
     } else {
-        align_davenport(&a64, &b64, &w64)
+        align_svd(&a64, &b64, &w64)
     };
     Ok(Alignment {
         rotation: fit.rotation.cast::<T>(),
@@ -129,41 +128,72 @@ fn profile_matrix(a: &[Vector3<f64>], b: &[Vector3<f64>], w: &[f64]) -> Matrix3<
     Matrix3::from_rows(m)
 }
 
-fn align_davenport(a: &[Vector3<f64>], b: &[Vector3<f64>], w: &[f64]) -> Alignment<f64> {
+fn align_svd(a: &[Vector3<f64>], b: &[Vector3<f64>], w: &[f64]) -> Alignment<f64> {
     let bm = profile_matrix(a, b, w);
-    let g = |r: usize, c: usize| bm.get(r, c);
-    // Davenport's K in (x, y, z, w) order: its top eigenvector q maximises tr(C(q)ᵀ B).
-    let k = [
-        [g(0, 0) - g(1, 1) - g(2, 2), g(0, 1) + g(1, 0), g(0, 2) + g(2, 0), g(2, 1) - g(1, 2)],
-        [g(0, 1) + g(1, 0), g(1, 1) - g(0, 0) - g(2, 2), g(1, 2) + g(2, 1), g(0, 2) - g(2, 0)],
-        [g(0, 2) + g(2, 0), g(1, 2) + g(2, 1), g(2, 2) - g(0, 0) - g(1, 1), g(1, 0) - g(0, 1)],
-        [g(2, 1) - g(1, 2), g(0, 2) - g(2, 0), g(1, 0) - g(0, 1), g(0, 0) + g(1, 1) + g(2, 2)],
-    ];
-    let (values, vectors) = symmetric_eigen(k);
-    let mut best = 0;
-    for i in 1..4 {
-        if values[i] > values[best] {
-            best = i;
-        }
-    }
-    let q = Quaternion::from_xyzw(vectors[0][best], vectors[1][best], vectors[2][best], vectors[3][best])
-        .normalize();
-    // The top eigenvalue is s₁ + s₂ + d·s₃ (singular values of B, d = sign det B): the largest
-    // trace tr(Cᵀ B) a rotation reaches.
-    let lambda = values[best];
-    // The residual is summed directly rather than as Σw(|a|²+|b|²) − 2λ, which cancels
+    // C = U diag(1, 1, d) Vᵀ from the SVD B = U Σ Vᵀ (d = sign det(U Vᵀ): never a reflection).
+    // One-sided Jacobi keeps every singular triple to high relative accuracy, which matters
+    // when the weights span many decades (1e10 next to 1): an eigen-solver of Davenport's 4×4
+    // K would lose ~ε·(w_max/w_min) there.
+    let (u, s, v) = svd3(&bm);
+    let d = if u.determinant() * v.determinant() < 0.0 { -1.0 } else { 1.0 };
+    let u_fixed = Matrix3::from_cols(u.col(0), u.col(1), u.col(2) * d);
+    let c = u_fixed * v.transpose();
+    let q = Quaternion::from_mat3(&c).normalize();
+    let s = [s[0], s[1], s[2] * d];
+    // The residual is summed directly rather than as Σw(|a|²+|b|²) − 2 Σs, which cancels
     // catastrophically (to ~1e-8) when the fit is exact.
     let ssd: f64 = a.iter().zip(b).zip(w).map(|((ai, bi), wi)| wi * (*ai - q * *bi).length_squared()).sum();
     let rssd = ssd.sqrt();
-    // Symmetric functions of the signed singular values, without an SVD:
-    // κ = Σ sᵢsⱼ = (λ² − |B|²_F)/2 and ζ = Π(sᵢ + sⱼ) = λκ − det B.
-    let frob2: f64 = (0..3).flat_map(|r| (0..3).map(move |c| (r, c))).map(|(r, c)| g(r, c) * g(r, c)).sum();
-    let kappa = (lambda * lambda - frob2) * 0.5;
-    let zeta = lambda * kappa - bm.determinant();
+    // Markley's covariance: mean(w) (κ I + B Bᵀ) / ζ with the signed singular values,
+    // κ = s₀s₁ + s₁s₂ + s₂s₀ and ζ = (s₀ + s₁)(s₁ + s₂)(s₂ + s₀).
+    let kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
+    let zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);
     let mean_w = w.iter().sum::<f64>() / w.len() as f64;
     let bbt = bm * bm.transpose();
     let sensitivity = (Matrix3::from_diagonal(Vector3::splat(kappa)) + bbt) * (mean_w / zeta);
     Alignment { rotation: q, rssd, sensitivity: Some(sensitivity) }
+}
+
+/// SVD of a 3×3 matrix by one-sided (Hestenes) Jacobi: B = U diag(s) Vᵀ with s₀ ≥ s₁ ≥ s₂ ≥ 0
+/// and U, V orthogonal (a zero singular value gets a completing column of U).
+fn svd3(b: &Matrix3<f64>) -> (Matrix3<f64>, [f64; 3], Matrix3<f64>) {
+    let mut u = [b.col(0), b.col(1), b.col(2)];
+    let mut v = [Vector3::X, Vector3::Y, Vector3::Z];
+    for _sweep in 0..60 {
+        let mut rotated = false;
+        for (p, q) in [(0usize, 1usize), (0, 2), (1, 2)] {
+            let alpha = u[p].length_squared();
+            let beta = u[q].length_squared();
+            let gamma = u[p].dot(u[q]);
+            if !(gamma.abs() > f64::EPSILON * (alpha * beta).sqrt()) || gamma == 0.0 {
+                continue;
+            }
+            rotated = true;
+            let zeta = (beta - alpha) / (2.0 * gamma);
+            let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+            let c = 1.0 / (1.0 + t * t).sqrt();
+            let s = c * t;
+            let (up, uq) = (u[p], u[q]);
+            u[p] = up * c - uq * s;
+            u[q] = up * s + uq * c;
+            let (vp, vq) = (v[p], v[q]);
+            v[p] = vp * c - vq * s;
+            v[q] = vp * s + vq * c;
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let mut idx = [0usize, 1, 2];
+    let norms = [u[0].length(), u[1].length(), u[2].length()];
+    idx.sort_by(|&i, &j| norms[j].partial_cmp(&norms[i]).unwrap_or(core::cmp::Ordering::Equal));
+    let s = idx.map(|i| norms[i]);
+    let vv = idx.map(|i| v[i]);
+    let tiny = f64::MIN_POSITIVE.max(s[0] * 1e-300);
+    let u0 = if s[0] > tiny { u[idx[0]] / s[0] } else { Vector3::X };
+    let u1 = if s[1] > tiny { u[idx[1]] / s[1] } else { u0.any_orthonormal() };
+    let u2 = if s[2] > tiny { u[idx[2]] / s[2] } else { u0.cross(u1).normalize() };
+    (Matrix3::from_cols(u0, u1, u2), s, Matrix3::from_cols(vv[0], vv[1], vv[2]))
 }
 
 fn align_primary(
@@ -400,5 +430,44 @@ mod mean_tests {
         assert!(markley_mean::<f64>(&[], None).is_err());
         assert!(matches!(markley_mean(&[a], Some(&[-1.0])), Err(Error::OutOfRange { .. })));
         assert!(matches!(markley_mean(&[a], Some(&[1.0, 2.0])), Err(Error::LengthMismatch { .. })));
+    }
+}
+
+#[cfg(test)]
+mod svd_tests {
+    use super::*;
+    use crate::{DQuat, DVec3};
+
+    #[test]
+    fn svd_reconstructs_and_is_orthogonal() {
+        let mut seed = 17u64;
+        let mut r = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        for k in 0..300 {
+            let mut m = Matrix3::from_rows([[r(), r(), r()], [r(), r(), r()], [r(), r(), r()]]);
+            if k % 3 == 0 {
+                // rank 2
+                m = Matrix3::from_cols(m.col(0), m.col(1), m.col(0) * 2.0 - m.col(1));
+            }
+            let (u, s, v) = svd3(&m);
+            assert!(s[0] >= s[1] && s[1] >= s[2] && s[2] >= 0.0);
+            let rec = u * Matrix3::from_diagonal(DVec3::from_array(s)) * v.transpose();
+            assert!(rec.abs_diff_eq(m, 1e-13), "{rec:?} vs {m:?}");
+            assert!((u.transpose() * u).abs_diff_eq(Matrix3::IDENTITY, 1e-13));
+            assert!((v.transpose() * v).abs_diff_eq(Matrix3::IDENTITY, 1e-13));
+        }
+    }
+
+    #[test]
+    fn huge_weight_matches_primary_alignment() {
+        // Weights 1e10 and 1 must agree with the exact primary-vector answer to ~1e-12.
+        let d = DQuat::from_rotation_vector(DVec3::new(3e-5, -7e-5, 2e-5));
+        let a = [d * DVec3::X, DVec3::Y];
+        let b = [-DVec3::X, DVec3::Y];
+        let exact = align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0])).unwrap().rotation;
+        let heavy = align_vectors(&a, &b, Some(&[1e10, 1.0])).unwrap().rotation;
+        assert!(exact.to_mat3().abs_diff_eq(heavy.to_mat3(), 1e-12), "{exact:?} vs {heavy:?}");
     }
 }
