@@ -1064,8 +1064,8 @@ pub mod unreal {
 }
 
 /// Godot's rotations (radians, as Godot): `Basis.from_euler`/`get_euler` with an
-/// [`EulerOrder`](super::convention::EulerOrder) (default YXZ; order `ABC` means basis =
-/// A·B·C, i.e. intrinsic) and `looking_at`. Godot's frame is [`Frame::GODOT`](super::Frame::GODOT).
+/// [`EulerOrder`] (default YXZ; order `ABC` means basis =
+/// A·B·C, i.e. intrinsic) and `looking_at`. Godot's frame is [`Frame::GODOT`].
 pub mod godot {
     use super::EulerOrder;
     use crate::{Error, Quaternion, Real, Vector3};
@@ -1136,7 +1136,7 @@ pub mod godot {
 
 /// Blender's Euler rotation modes (radians, as Blender's Python API): mode `XYZ` applies x
 /// first, then y, then z about the fixed axes (extrinsic; matrix = Rz·Ry·Rx). Blender's frame
-/// is [`Frame::BLENDER`](super::Frame::BLENDER).
+/// is [`Frame::BLENDER`].
 pub mod blender {
     use super::EulerOrder;
     use crate::{Quaternion, Real, Vector3};
@@ -1167,7 +1167,7 @@ pub mod blender {
 
 /// three.js's `Quaternion` and `Euler` (radians; orders are intrinsic, default XYZ, so
 /// `setFromEuler` with order XYZ gives q = q_x q_y q_z). three.js's frame is
-/// [`Frame::THREEJS`](super::Frame::THREEJS).
+/// [`Frame::THREEJS`].
 pub mod threejs {
     use super::EulerOrder;
     use crate::{Matrix3, Quaternion, Real, Vector3};
@@ -1241,7 +1241,7 @@ pub mod threejs {
 }
 
 /// glTF 2.0 node rotations: a unit quaternion stored `[x, y, z, w]`. glTF's frame is
-/// [`Frame::GLTF`](super::Frame::GLTF).
+/// [`Frame::GLTF`].
 pub mod gltf {
     use crate::{Error, Quaternion, Real};
 
