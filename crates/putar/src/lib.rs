@@ -52,6 +52,7 @@ pub mod motion;
 mod mrp;
 mod quat;
 mod real;
+mod rotation_spline;
 mod sym4;
 mod vec3;
 
@@ -62,6 +63,7 @@ pub use fit::{align_vectors, markley_mean, Alignment};
 pub use mat3::{Matrix3, Matrix4};
 pub use quat::Quaternion;
 pub use real::Real;
+pub use rotation_spline::RotationSpline;
 pub use vec3::Vector3;
 
 /// Single-precision quaternion.
