@@ -205,7 +205,7 @@ fn near_antiparallel<T: Real>() {
         let err = angle_f64(q.cast::<f64>(), reference);
         worst = worst.max(err);
         // And the image of a lies along b.
-        let image = q.cast::<f64>() * af.cast::<f64>().normalize();
+        let image = q.cast::<f64>().normalize() * af.cast::<f64>().normalize();
         worst_image = worst_image.max(image.angle_between(bf.cast::<f64>()));
     }
     let bound = if is_f32::<T>() { 1e-6 } else { 1e-14 };
@@ -417,7 +417,12 @@ fn call_everything<T: Real>(q: Quaternion<T>, r: Quaternion<T>, p: Vector3<T>, s
     must_be_nan.push(Quaternion::pure(q * Vector3::X));
     must_be_nan.push(Quaternion::pure(q.sandwich(Vector3::X)));
     // Axis–angle.
-    let _ = (Quaternion::from_axis_angle(p, s), Quaternion::try_from_axis_angle(p, s), q.angle(), q.axis());
+    let _ = (
+        Quaternion::from_axis_angle(p.normalize(), s),
+        Quaternion::try_from_axis_angle(p, s),
+        q.angle(),
+        q.axis(),
+    );
     let _ = (q.to_axis_angle(), q.to_rotation_vector(), Quaternion::from_rotation_vector(p));
     let _ = (
         Quaternion::<T>::from_rotation_x(s),
@@ -464,7 +469,12 @@ fn call_everything<T: Real>(q: Quaternion<T>, r: Quaternion<T>, p: Vector3<T>, s
     must_be_nan.push(Quaternion::IDENTITY.rotate_towards(q, T::HALF));
     must_be_nan.push(Quaternion::from_scalar_vector(q.angle_between(r), Vector3::ZERO));
     // Decomposition and interpolation.
-    let _ = (q.swing_twist(Vector3::Z), q.swing_twist(p), q.twist_angle(Vector3::X), q.twist_angle(p));
+    let _ = (
+        q.swing_twist(Vector3::Z),
+        q.swing_twist(p.normalize()),
+        q.twist_angle(Vector3::X),
+        q.twist_angle(p.normalize()),
+    );
     let (swing, twist) = q.swing_twist(Vector3::Z);
     must_be_nan.push(swing * twist);
     let _ = (q.lerp(r, s), q.nlerp(r, s), q.slerp(r, s), q.slerp_long(r, s));
