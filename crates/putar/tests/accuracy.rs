@@ -146,7 +146,7 @@ fn round_trip_stats<T: Real>(inputs: impl Iterator<Item = Quaternion<f64>>) -> S
     st
 }
 
-fn check<T: Real>(name: &str, bound: f64, st: Stats) {
+fn check(name: &str, bound: f64, st: Stats) {
     eprintln!(
         "{name}: n = {}, max {:e} rad, mean {:e} rad (bound {bound:e}); worst input {}",
         st.n,
@@ -162,14 +162,14 @@ fn f32_matrix_round_trip_within_1e_6_rad_over_a_million_random() {
     let mut rng = Rng(1);
     let st = round_trip_stats::<f32>((0..RANDOM_CASES).map(|_| rng.quat()));
     assert_eq!(st.n, RANDOM_CASES);
-    check::<f32>("f32 random", 1e-6, st);
+    check("f32 random", 1e-6, st);
 }
 
 #[test]
 fn f32_matrix_round_trip_within_1e_6_rad_on_adversarial_set() {
     let set = adversarial();
     assert!(set.len() > 10_000);
-    check::<f32>("f32 adversarial", 1e-6, round_trip_stats::<f32>(set.into_iter()));
+    check("f32 adversarial", 1e-6, round_trip_stats::<f32>(set.into_iter()));
 }
 
 #[test]
@@ -177,12 +177,12 @@ fn f64_matrix_round_trip_within_1e_14_rad_over_a_million_random() {
     let mut rng = Rng(2);
     let st = round_trip_stats::<f64>((0..RANDOM_CASES).map(|_| rng.quat()));
     assert_eq!(st.n, RANDOM_CASES);
-    check::<f64>("f64 random", 1e-14, st);
+    check("f64 random", 1e-14, st);
 }
 
 #[test]
 fn f64_matrix_round_trip_within_1e_14_rad_on_adversarial_set() {
-    check::<f64>("f64 adversarial", 1e-14, round_trip_stats::<f64>(adversarial().into_iter()));
+    check("f64 adversarial", 1e-14, round_trip_stats::<f64>(adversarial().into_iter()));
 }
 
 /// The checked and nearest-rotation paths meet the same bounds on a sample (they are slower,

@@ -446,7 +446,7 @@ fn call_everything<T: Real>(q: Quaternion<T>, r: Quaternion<T>, p: Vector3<T>, s
         (m.is_finite(), m.orthonormality_error(), m.abs_diff_eq(m, s), m.cast::<f32>(), m * p, m * m, m * s);
     let _ = (
         m + m,
-        m - m,
+        m - Matrix3::IDENTITY,
         m.row(0),
         m.col(1),
         m.get(2, 0),
@@ -487,7 +487,7 @@ fn call_everything<T: Real>(q: Quaternion<T>, r: Quaternion<T>, p: Vector3<T>, s
     // Vectors.
     let _ = (
         p + p,
-        p - p,
+        p - Vector3::X,
         -p,
         p * s,
         p / s,
