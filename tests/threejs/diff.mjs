@@ -87,6 +87,48 @@ for (const order of ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY']) {
   report(`setFromEuler ${order}`, worst, 1e-15);
 }
 
+// 1b. Euler.setFromQuaternion (the inverse), all six orders, through
+// `putar convert --stdin-as quat --as threejs-euler`. three.js goes through a matrix and asin;
+// angles are compared where the middle angle is more than 0.1° from ±90° (at gimbal lock the
+// two libraries split the angles differently), and both answers must rebuild the quaternion.
+for (const order of ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY']) {
+  const qs = [];
+  for (let i = 0; i < N; i++) {
+    if (i % 100 === 0) {
+      // Every 100th case sits exactly at gimbal lock (middle angle ±90°).
+      const e = { x: uniform(-3, 3), y: uniform(-3, 3), z: uniform(-3, 3) };
+      e[order[1].toLowerCase()] = (i % 200 === 0 ? 1 : -1) * Math.PI / 2;
+      qs.push(new Quaternion().setFromEuler(new Euler(e.x, e.y, e.z, order)));
+    } else qs.push(randomQuat());
+  }
+  const input = qs.map((q) => `${q.x},${q.y},${q.z},${q.w}`).join('\n') + '\n';
+  const lines = run(PUTAR, ['convert', '--stdin', '--from', 'threejs', '--as', 'threejs-euler', '--order', order, '--json'], input);
+  let worst = 0;
+  let worstRebuild = 0;
+  let compared = 0;
+  lines.forEach((line, i) => {
+    const out = JSON.parse(line).threejs_euler;
+    const [x, y, z] = out.angles;
+    const t = new Euler().setFromQuaternion(qs[i], order);
+    const ours = new Quaternion().setFromEuler(new Euler(x, y, z, order));
+    const theirs = new Quaternion().setFromEuler(t);
+    worstRebuild = Math.max(worstRebuild, qdist(ours, qs[i]));
+    const middle = { X: t.x, Y: t.y, Z: t.z }[order[1]];
+    if (Math.abs(Math.abs(middle) - Math.PI / 2) > 0.1 * Math.PI / 180) {
+      compared++;
+      const d = (a, b) => {
+        const r = Math.abs(a - b) % (2 * Math.PI);
+        return Math.min(r, 2 * Math.PI - r);
+      };
+      worst = Math.max(worst, d(x, t.x), d(y, t.y), d(z, t.z));
+    }
+    if (qdist(theirs, qs[i]) > 1e-6) throw new Error(`three.js angles do not rebuild case ${i}`);
+  });
+  const ok = worst <= 1e-12 && worstRebuild <= 1e-15;
+  if (!ok) failed = true;
+  results.push(`${ok ? 'ok  ' : 'FAIL'} Euler.setFromQuaternion ${order}: ${N} cases, max angle difference ${worst.toExponential(2)} rad over ${compared} cases away from lock (tolerance 1e-12); putar's angles rebuild q to ${worstRebuild.toExponential(2)}`);
+}
+
 // 2. setFromRotationMatrix through `putar convert --stdin-as matrix` (row by row).
 {
   const mats = [];
