@@ -336,6 +336,10 @@ describe('putar camera demo in Chromium', () => {
     const png = await page.screenshot({ path: file });
     assert.ok(png.length > 10000 && existsSync(file));
     writeFileSync(join(SHOT_DIR, 'screenshot-state.json'), JSON.stringify(await hook(() => window.__putarTest.state()), null, 1));
+    // After the whole session: no errors, and no warnings except the driver's note that the
+    // tests' own pixel read-backs stall the (software) GPU.
     assert.deepEqual(errors.filter((e) => !e.startsWith('warning')), []);
+    const warnings = errors.filter((e) => e.startsWith('warning') && !/GPU stall due to ReadPixels/.test(e));
+    assert.deepEqual(warnings, []);
   });
 });
