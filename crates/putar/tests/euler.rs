@@ -349,3 +349,40 @@ fn differential_against_glam_euler_rot() {
     }
     println!("worst angle difference putar vs glam (away from lock): {worst_angles:e}");
 }
+
+#[test]
+fn f32_accuracy_against_f64_and_glam() {
+    // The same f32 quaternion decomposed in f32 (putar, glam) and in f64 (reference). The
+    // middle angle near ±90° is where an asin-based formula would lose digits (its slope
+    // 1/cos β amplifies rounding); putar's atan2 form stays within a few ulps.
+    let mut rng = Rng(31337);
+    let (mut ours_mid, mut glam_mid, mut ours_all) = (0.0f64, 0.0f64, 0.0f64);
+    for seq in [EulerSeq::XYZ, EulerSeq::YXZ, EulerSeq::ZYX, EulerSeq::ZXY_EXTRINSIC] {
+        let rot = glam_rot(seq);
+        for i in 0..20_000 {
+            // Half the cases with the middle angle within 1° of +90°, but at least 1e-3 rad from it.
+            let b = if i % 2 == 0 {
+                FRAC_PI_2 - rng.range(1e-3, 1f64.to_radians())
+            } else {
+                rng.range(-1.5, 1.5)
+            };
+            let a = [rng.range(-PI, PI), b, rng.range(-PI, PI)];
+            let q32 = Quat::from_euler(seq, [a[0] as f32, a[1] as f32, a[2] as f32]);
+            let (reference, _) = q32.cast::<f64>().to_euler(seq);
+            let (ours, _) = q32.to_euler(seq);
+            let g = glam::Quat::from_xyzw(q32.x, q32.y, q32.z, q32.w).to_euler(rot);
+            ours_mid = ours_mid.max((ours[1] as f64 - reference[1]).abs());
+            glam_mid = glam_mid.max((g.1 as f64 - reference[1]).abs());
+            if i % 2 == 1 {
+                for k in 0..3 {
+                    ours_all = ours_all.max(angle_diff(ours[k] as f64, reference[k]));
+                }
+            }
+        }
+    }
+    println!("f32 middle-angle error near 90°: putar {ours_mid:e} rad, glam {glam_mid:e} rad; putar all angles (|β| < 1.5) {ours_all:e}");
+    assert!(ours_mid < 5e-7, "{ours_mid:e}");
+    assert!(ours_all < 2e-6, "{ours_all:e}");
+    // glam (0.30) is reported beside it, not asserted on: both stay within a few f32 ulps.
+    assert!(glam_mid.is_finite());
+}
