@@ -383,6 +383,5 @@ fn f32_accuracy_against_f64_and_glam() {
     println!("f32 middle-angle error near 90°: putar {ours_mid:e} rad, glam {glam_mid:e} rad; putar all angles (|β| < 1.5) {ours_all:e}");
     assert!(ours_mid < 5e-7, "{ours_mid:e}");
     assert!(ours_all < 2e-6, "{ours_all:e}");
-    // glam (0.30) is reported beside it, not asserted on: both stay within a few f32 ulps.
-    assert!(glam_mid.is_finite());
+    // glam (0.30) is only reported beside it (both stay within a few f32 ulps here).
 }
