@@ -385,3 +385,36 @@ fn f32_accuracy_against_f64_and_glam() {
     assert!(ours_all < 2e-6, "{ours_all:e}");
     // glam (0.30) is only reported beside it (both stay within a few f32 ulps here).
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+
+    /// Parsing never panics, and accepts exactly the 24 valid spellings.
+    #[test]
+    fn parse_accepts_exactly_the_valid_sequences(s in "[xyzXYZaW ]{0,4}") {
+        let valid = EulerSeq::ALL.iter().any(|q| q.to_string() == s);
+        match s.parse::<EulerSeq>() {
+            Ok(seq) => {
+                proptest::prop_assert!(valid, "accepted {s:?}");
+                proptest::prop_assert_eq!(seq.to_string(), s);
+            }
+            Err(Error::Parse { what, reason }) => {
+                proptest::prop_assert!(!valid, "rejected {s:?}: {reason}");
+                proptest::prop_assert_eq!(what, "Euler sequence");
+                let quoted = format!("\"{s}\"");
+                proptest::prop_assert!(reason.contains(&quoted));
+            }
+            Err(other) => proptest::prop_assert!(false, "unexpected error {other:?}"),
+        }
+    }
+
+    /// from_euler then to_euler is the identity on rotations for any finite angles.
+    #[test]
+    fn any_angles_round_trip_as_rotations(i in 0usize..24, a in -10.0f64..10.0, b in -10.0f64..10.0, c in -10.0f64..10.0) {
+        let seq = EulerSeq::ALL[i];
+        let q = DQuat::from_euler(seq, [a, b, c]);
+        let (r, _) = q.to_euler(seq);
+        check_ranges(seq, r);
+        proptest::prop_assert!(DQuat::from_euler(seq, r).angle_between(q) < 1e-14);
+    }
+}
