@@ -85,10 +85,12 @@ async function perform(script) {
     if (!cmd) continue;
     if (cmd === 'drag') await drag(Number(args[0]), Number(args[1]));
     else if (cmd === 'zoom') {
+      const before = (await hook(() => window.__putarTest.state())).distance;
       await page.mouse.move(...DRAG_ORIGIN);
       await page.mouse.wheel(0, Number(args[0]));
-      // Wheel events are delivered asynchronously; wait until the page has seen this one.
-      await page.waitForTimeout(50);
+      // Wheel events are delivered asynchronously; wait until the page has seen this one
+      // (the scripts only zoom by amounts that change the distance).
+      await page.waitForFunction((d) => window.__putarTest.state().distance !== d, before, { timeout: 10000 });
     } else if (cmd === 'move') {
       const keys = held.get(args.join(' '));
       assert.ok(keys, `no key combination for move ${args.join(' ')}`);
