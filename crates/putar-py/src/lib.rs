@@ -621,9 +621,46 @@ fn as_davenport<'py>(
     Ok((out, lock.into_inner()))
 }
 
+/// The core's [`putar::RotationSpline`] behind `putar.RotationSpline`.
+#[pyclass(frozen, module = "putar._putar")]
+struct SplineCore {
+    inner: putar::RotationSpline<f64>,
+}
+
+#[pymethods]
+impl SplineCore {
+    /// Builds the spline from times (n,) and unit quaternions (n, 4).
+    #[new]
+    fn new(times: Arr<'_>, keys: Arr<'_>) -> PyResult<Self> {
+        let t = data(&times, 1, "times")?;
+        let k = data(&keys, 4, "keys")?;
+        let qs: Vec<DQuat> = (0..k.len() / 4).map(|i| quat_at(k, i)).collect();
+        let inner = putar::RotationSpline::try_new(t, &qs).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        Ok(Self { inner })
+    }
+
+    /// Rotations (order 0: (n, 4)), angular rates (1) or accelerations (2: (n, 3)) at `t`.
+    fn eval<'py>(&self, py: Python<'py>, t: Arr<'py>, order: u8) -> PyResult<Out<'py>> {
+        let tt = data(&t, 1, "t")?;
+        let width = if order == 0 { 4 } else { 3 };
+        let out = new_out(py, &[tt.len(), width]);
+        let mut w = out.readwrite();
+        let o = w.as_slice_mut()?;
+        let s = &self.inner;
+        py.allow_threads(|| match order {
+            0 => for_each_out::<4, _>(o, |i, o| put_quat(o, s.rotation(tt[i]))),
+            1 => for_each_out::<3, _>(o, |i, o| put_vec(o, s.angular_rate(tt[i]))),
+            _ => for_each_out::<3, _>(o, |i, o| put_vec(o, s.angular_acceleration(tt[i]))),
+        });
+        drop(w);
+        Ok(out)
+    }
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<SplineCore>()?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

@@ -98,6 +98,15 @@ fn accel_nonlinear<T: Real>(r: Vector3<T>, rd: Vector3<T>) -> Vector3<T> {
     (cp * k1 + ccp * k2) * dp + dccp * k3
 }
 
+/// a⁻¹ b for unit a, grouped as (w_a v_b − w_b v_a) + v_b × v_a so that equal keys give exactly
+/// the identity (the plain Hamilton product leaves ~1e-17 there, which a constant-attitude
+/// spline would turn into a spurious angular rate).
+fn relative<T: Real>(a: Quaternion<T>, b: Quaternion<T>) -> Quaternion<T> {
+    let (va, vb) = (a.xyz(), b.xyz());
+    let v = (vb * a.w - va * b.w) + vb.cross(va);
+    Quaternion::from_scalar_vector(a.w * b.w + va.dot(vb), v)
+}
+
 fn inv3<T: Real>(m: &Matrix3<T>) -> Matrix3<T> {
     m.try_inverse().unwrap_or(Matrix3::from_cols(
         Vector3::splat(T::NAN),
@@ -145,7 +154,7 @@ impl<T: Real> RotationSpline<T> {
         let keys: Vec<Quaternion<T>> = keys.iter().map(|q| q.normalize()).collect();
         let dt: Vec<T> = (1..n).map(|i| times[i] - times[i - 1]).collect();
         let rv: Vec<Vector3<T>> =
-            (0..n - 1).map(|i| (keys[i].conjugate() * keys[i + 1]).to_rotation_vector()).collect();
+            (0..n - 1).map(|i| relative(keys[i], keys[i + 1]).to_rotation_vector()).collect();
         // rates[i]: angular rate at key i (i = 0..n-1); start from the chord rates.
         let mut rates: Vec<Vector3<T>> = (0..n - 1).map(|i| rv[i] / dt[i]).collect();
         rates.push(rv[n - 2] / dt[n - 2]);
@@ -351,11 +360,14 @@ mod tests {
         let q = DQuat::from_rotation_y(0.3);
         let s = RotationSpline::try_new(&[0.0, 1.0, 2.0, 5.0], &[q; 4]).unwrap();
         assert!(s.rotation(3.3).rotation_eq(q, 1e-14));
-        assert!(s.angular_rate(3.3).length() < 1e-14);
+        assert_eq!(s.angular_rate(3.3), DVec3::ZERO);
+        assert_eq!(s.angular_acceleration(-1.0), DVec3::ZERO);
+        let a = DQuat::from_rotation_vector(DVec3::ONE);
+        assert_eq!(relative(a, a).xyz(), DVec3::ZERO);
+        assert!(relative(a, q).rotation_eq(a.conjugate() * q, 1e-15));
         assert!(RotationSpline::try_new(&[0.0], &[q]).is_err());
         assert!(RotationSpline::try_new(&[0.0, 1.0], &[q; 3]).is_err());
         assert!(RotationSpline::try_new(&[0.0, f64::NAN], &[q; 2]).is_err());
         assert!(RotationSpline::try_new(&[1.0, 0.0], &[q; 2]).is_err());
-        let _ = DVec3::ZERO;
     }
 }

@@ -21,7 +21,7 @@ import numpy as np
 
 from . import _putar
 
-__all__ = ["Rotation", "Slerp"]
+__all__ = ["Rotation", "Slerp", "RotationSpline"]
 
 _SEQ_AXES_MSG = "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {}"
 _GIMBAL_MSG = (
@@ -714,3 +714,47 @@ class Slerp:
         if single:
             return Rotation._raw(q[0], True)
         return Rotation._raw(q, False)
+
+
+class RotationSpline:
+    """Interpolate rotations with continuous angular rate and acceleration
+    (scipy-compatible ``scipy.spatial.transform.RotationSpline``): cubic in the rotation
+    vector of each segment, computed by the core's ``putar::RotationSpline``."""
+
+    def __init__(self, times, rotations):
+        if not isinstance(rotations, Rotation):
+            raise TypeError("`rotations` must be a `Rotation` instance.")
+        if rotations.single:
+            raise ValueError("`rotations` must be a sequence of rotations.")
+        if rotations._quat.ndim > 2:
+            raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+        if len(rotations) == 1:
+            raise ValueError("`rotations` must contain at least 2 rotations.")
+        times = np.asarray(times, dtype=float)
+        if times.ndim != 1:
+            raise ValueError("`times` must be 1-dimensional.")
+        if len(times) != len(rotations):
+            raise ValueError(
+                "Expected number of rotations to be equal to number of timestamps given, "
+                f"got {len(rotations)} rotations and {len(times)} timestamps."
+            )
+        if np.any(np.diff(times) <= 0):
+            raise ValueError("Values in `times` must be in a strictly increasing order.")
+        self.times = times
+        self.rotations = rotations
+        self._core = _putar.SplineCore(_c(times), _c(rotations._quat))
+
+    def __call__(self, times, order=0):
+        """Rotations (``order=0``), angular rates (1) or angular accelerations (2) at
+        ``times`` (scalar or 1-d; outside the key range the end segments extrapolate)."""
+        if order not in [0, 1, 2]:
+            raise ValueError("`order` must be 0, 1 or 2.")
+        t = np.asarray(times, dtype=float)
+        if t.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = t.ndim == 0
+        t = np.atleast_1d(t)
+        r = self._core.eval(_c(t), order)
+        if order == 0:
+            return Rotation._raw(r[0], True) if single else Rotation._raw(r, False)
+        return r[0] if single else r
