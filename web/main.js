@@ -169,6 +169,8 @@ function state() {
 
 /** Read the canvas back: colour counts plus a coarse grid of samples for diffing frames. */
 function pixels(grid = 64) {
+  // Draw and read back in the same task: the drawing buffer is not preserved between frames.
+  renderNow();
   const gl = renderer.gl;
   const { width, height } = canvas;
   const data = new Uint8Array(width * height * 4);

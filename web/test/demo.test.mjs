@@ -338,8 +338,9 @@ describe('putar camera demo in Chromium', () => {
     const png = await page.screenshot({ path: file });
     assert.ok(png.length > 10000 && existsSync(file));
     writeFileSync(join(SHOT_DIR, 'screenshot-state.json'), JSON.stringify(await hook(() => window.__putarTest.state()), null, 1));
-    // After the whole session: no errors, and no warnings except the driver's note that the
-    // tests' own pixel read-backs stall the (software) GPU.
+    // After the whole session: no errors, and no warnings except the driver's note that
+    // reading the WebGL canvas back stalls the GPU (with --disable-gpu, Chromium's software
+    // compositor reads the canvas back every frame; the tests' pixel checks do too).
     assert.deepEqual(errors.filter((e) => !e.startsWith('warning')), []);
     const warnings = errors.filter((e) => e.startsWith('warning') && !/GPU stall due to ReadPixels/.test(e));
     assert.deepEqual(warnings, []);
