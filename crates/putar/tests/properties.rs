@@ -18,8 +18,11 @@ use std::f64::consts::{FRAC_1_SQRT_2, PI, TAU};
 
 const CASES: u32 = 10_000;
 
+/// 10,000 cases per property; `PUTAR_PROPTEST_CASES=<n>` raises it for a stress run (never
+/// below 10,000).
 fn config() -> ProptestConfig {
-    ProptestConfig { failure_persistence: None, ..ProptestConfig::with_cases(CASES) }
+    let cases = std::env::var("PUTAR_PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(CASES);
+    ProptestConfig { failure_persistence: None, ..ProptestConfig::with_cases(cases.max(CASES)) }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -382,4 +385,34 @@ macro_rules! pair_props {
 pair_props! {
     from_to_rotation_maps_a_parallel_to_b => from_to_maps_a_onto_b(from_to_pair());
     slerp_pairs_unit_constant_speed_exact_ends => slerp_laws(slerp_pair()), t1 in param(), t2 in param();
+}
+
+/// The generator is uniform on S³: over 200,000 draws each component has mean 0 and mean
+/// square 1/4, and |w| has mean 4/(3π) (density ∝ √(1 − w²) on [−1, 1]); the rotation angle
+/// θ = 2 acos|w| has mean π/2 + 2/π (density (1 − cos θ)/π on [0, π]). Tolerances are ~5
+/// standard errors.
+#[test]
+fn uniform_generator_is_uniform_on_s3() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let strategy = uniform_quat();
+    let n = 200_000;
+    let (mut mean, mut sq, mut abs_w, mut angle) = ([0.0f64; 4], [0.0f64; 4], 0.0, 0.0);
+    for _ in 0..n {
+        let q = strategy.new_tree(&mut runner).unwrap().current();
+        assert!((q.length() - 1.0).abs() < 1e-15);
+        for (i, c) in q.to_array().into_iter().enumerate() {
+            mean[i] += c / n as f64;
+            sq[i] += c * c / n as f64;
+        }
+        abs_w += q.w.abs() / n as f64;
+        angle += q.angle() / n as f64;
+    }
+    for i in 0..4 {
+        assert!(mean[i].abs() < 0.006, "component {i} mean {}", mean[i]);
+        assert!((sq[i] - 0.25).abs() < 0.003, "component {i} mean square {}", sq[i]);
+    }
+    assert!((abs_w - 4.0 / (3.0 * PI)).abs() < 0.003, "E|w| = {abs_w}");
+    assert!((angle - (PI / 2.0 + 2.0 / PI)).abs() < 0.01, "E θ = {angle}");
 }
