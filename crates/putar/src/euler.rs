@@ -336,31 +336,20 @@ impl<T: Real> Quaternion<T> {
         } else {
             ((seq.axes[2], angles[2]), (seq.axes[1], angles[1]), (seq.axes[0], angles[0]))
         };
-        let (s1, c1) = (f0.1 * T::HALF).sin_cos();
-        let (s2, c2) = (f1.1 * T::HALF).sin_cos();
-        let (s3, c3) = (f2.1 * T::HALF).sin_cos();
-        let (u, v) = (f0.0.index(), f1.0.index());
-        let k = 3 - u - v;
-        // (c1 + s1 e_u)(c2 + s2 e_v) with u ≠ v: e_u × e_v = ±e_k.
-        let mut p = [T::ZERO; 3];
-        p[u] = s1 * c2;
-        p[v] = c1 * s2;
-        p[k] = if parity(u, v) { s1 * s2 } else { -(s1 * s2) };
-        let pw = c1 * c2;
-        // Times (c3 + s3 e_t): w = pw c3 − s3 p_t; v = c3 p + s3 pw e_t + s3 (p × e_t).
-        let t = f2.0.index();
-        let (a, b) = match t {
-            0 => (1, 2),
-            1 => (2, 0),
-            _ => (0, 1),
-        };
-        // p × e_t has p_b at a and −p_a at b (t, a, b cyclic).
-        let mut r = [T::ZERO; 3];
-        r[t] = c3 * p[t] + s3 * pw;
-        r[a] = c3 * p[a] + s3 * p[b];
-        r[b] = c3 * p[b] - s3 * p[a];
-        let w = pw * c3 - s3 * p[t];
-        Self::from_xyzw(r[0], r[1], r[2], w)
+        let h = [(f0.1 * T::HALF).sin_cos(), (f1.1 * T::HALF).sin_cos(), (f2.1 * T::HALF).sin_cos()];
+        macro_rules! dispatch {
+            ($($a:ident $b:ident $c:ident => $u:literal $v:literal $t:literal),*) => {
+                match (f0.0, f1.0, f2.0) {
+                    $((Axis::$a, Axis::$b, Axis::$c) => compose::<T, $u, $v, $t>(h),)*
+                    // Unreachable: an EulerSeq never repeats adjacent axes.
+                    _ => Self::NAN,
+                }
+            };
+        }
+        dispatch!(
+            X Y Z => 0 1 2, X Z Y => 0 2 1, Y X Z => 1 0 2, Y Z X => 1 2 0, Z X Y => 2 0 1, Z Y X => 2 1 0,
+            X Y X => 0 1 0, X Z X => 0 2 0, Y X Y => 1 0 1, Y Z Y => 1 2 1, Z X Z => 2 0 2, Z Y Z => 2 1 2
+        )
     }
 
     /// Euler angles (radians) of the rotation in the convention `seq`, in the order of the
@@ -371,10 +360,11 @@ impl<T: Real> Quaternion<T> {
     /// [`EulerSeq::gimbal_threshold`] of ±π/2, resp. 0 or π) only the sum or difference of
     /// the outer angles is defined: the third angle is set to 0 and the first carries the whole
     /// rotation, as scipy does. The rotation is always reproduced by
-    /// [`Quaternion::from_euler`]. Works for any non-zero scale of `self`; NaN in gives NaN out.
+    /// [`Quaternion::from_euler`]. `self` need not be unit (any scale whose squared components
+    /// stay in the normal range: about 1e±150 for f64, 1e±18 for f32); NaN in gives NaN out.
     ///
     /// Computed straight from the quaternion with Bernardes & Viollet's method (three `atan2`,
-    /// one `sqrt`): accurate in every range, including the middle angle near ±π/2.
+    /// two `sqrt`): accurate in every range, including the middle angle near ±π/2.
     ///
     /// ```
     /// use putar::{DQuat, EulerSeq};
@@ -392,45 +382,100 @@ impl<T: Real> Quaternion<T> {
     pub fn to_euler(self, seq: EulerSeq) -> ([T; 3], bool) {
         // Extrinsic a-b-c is intrinsic c-b-a with the angles reversed.
         let (i, j, k) = if seq.intrinsic {
-            (seq.axes[0].index(), seq.axes[1].index(), seq.axes[2].index())
+            (seq.axes[0], seq.axes[1], seq.axes[2])
         } else {
-            (seq.axes[2].index(), seq.axes[1].index(), seq.axes[0].index())
+            (seq.axes[2], seq.axes[1], seq.axes[0])
         };
-        let proper = i == k;
-        let k3 = 3 - i - j;
-        let even = parity(i, j);
-        let q = [self.x, self.y, self.z];
-        let (w, qi, qj) = (self.w, q[i], q[j]);
-        let qk = if even { q[k3] } else { -q[k3] };
-        // Proper i-j-i, q = q_i(α) q_j(β) q_i(γ), gives
-        //   w = cos(β/2) cos((α+γ)/2),  q_i = cos(β/2) sin((α+γ)/2),
-        //   q_j = sin(β/2) cos((α−γ)/2), ε q_k = sin(β/2) sin((α−γ)/2).
-        // Tait–Bryan i-j-k: q · q_j(π/2) is proper i-j-i with angles (α, β + π/2, −ε γ).
-        let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
-        let nab = a * a + b * b;
-        let ncd = c * c + d * d;
-        let beta = (T::TWO * (nab * ncd).sqrt()).atan2(nab - ncd);
+        macro_rules! dispatch {
+            ($($a:ident $b:ident $c:ident => $i:literal $j:literal $k:literal),*) => {
+                match (i, j, k) {
+                    $((Axis::$a, Axis::$b, Axis::$c) => decompose::<T, $i, $j, $k>(self, seq.intrinsic),)*
+                    // Unreachable: an EulerSeq never repeats adjacent axes.
+                    _ => ([T::NAN; 3], false),
+                }
+            };
+        }
+        dispatch!(
+            X Y Z => 0 1 2, X Z Y => 0 2 1, Y X Z => 1 0 2, Y Z X => 1 2 0, Z X Y => 2 0 1, Z Y X => 2 1 0,
+            X Y X => 0 1 0, X Z X => 0 2 0, Y X Y => 1 0 1, Y Z Y => 1 2 1, Z X Z => 2 0 2, Z Y Z => 2 1 2
+        )
+    }
+}
+
+/// q_u(α) q_v(β) q_t(γ) from the half-angle sines and cosines, for constant axis indices (so
+/// the indexing below compiles to straight-line code).
+#[inline(always)]
+fn compose<T: Real, const U: usize, const V: usize, const W: usize>(h: [(T, T); 3]) -> Quaternion<T> {
+    let [(s1, c1), (s2, c2), (s3, c3)] = h;
+    let k = 3 - U - V;
+    // (c1 + s1 e_u)(c2 + s2 e_v) with u ≠ v: e_u × e_v = ±e_k.
+    let mut p = [T::ZERO; 3];
+    p[U] = s1 * c2;
+    p[V] = c1 * s2;
+    p[k] = if parity(U, V) { s1 * s2 } else { -(s1 * s2) };
+    let pw = c1 * c2;
+    // Times (c3 + s3 e_t): w = pw c3 − s3 p_t; v = c3 p + s3 pw e_t + s3 (p × e_t).
+    let (a, b) = match W {
+        0 => (1, 2),
+        1 => (2, 0),
+        _ => (0, 1),
+    };
+    // p × e_t has p_b at a and −p_a at b (t, a, b cyclic).
+    let mut r = [T::ZERO; 3];
+    r[W] = c3 * p[W] + s3 * pw;
+    r[a] = c3 * p[a] + s3 * p[b];
+    r[b] = c3 * p[b] - s3 * p[a];
+    let w = pw * c3 - s3 * p[W];
+    Quaternion::from_xyzw(r[0], r[1], r[2], w)
+}
+
+/// Intrinsic i-j-k angles of `q` (constant axis indices), returned in the order of the
+/// sequence the caller asked for (`intrinsic`, or reversed for the extrinsic k-j-i).
+#[inline(always)]
+fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
+    q: Quaternion<T>,
+    intrinsic: bool,
+) -> ([T; 3], bool) {
+    let (i, j, k) = (I, J, K);
+    let proper = i == k;
+    let k3 = 3 - i - j;
+    let even = parity(i, j);
+    let v = [q.x, q.y, q.z];
+    let (w, qi, qj) = (q.w, v[i], v[j]);
+    let qk = if even { v[k3] } else { -v[k3] };
+    // Proper i-j-i, q = q_i(α) q_j(β) q_i(γ), gives
+    //   w = cos(β/2) cos((α+γ)/2),  q_i = cos(β/2) sin((α+γ)/2),
+    //   q_j = sin(β/2) cos((α−γ)/2), ε q_k = sin(β/2) sin((α−γ)/2).
+    // Tait–Bryan i-j-k: q · q_j(π/2) is proper i-j-i with angles (α, β + π/2, −ε γ).
+    let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
+    let nab = a * a + b * b;
+    let ncd = c * c + d * d;
+    // β = 2 atan2(|(c, d)|, |(a, b)|) ∈ [0, π]: accurate everywhere, unlike acos/asin.
+    let beta = T::TWO * ncd.sqrt().atan2(nab.sqrt());
+    let eps = EulerSeq::gimbal_threshold::<T>();
+    let lock_zero = beta <= eps;
+    let lock_pi = beta >= T::PI - eps;
+    let (first, third) = if !(lock_zero || lock_pi) {
+        // α = hs + hd and γ' = hs − hd with hs = arg(a + ib), hd = arg(c + id): the
+        // arguments of (a + ib)(c ± id), already in (−π, π].
+        ((a * d + b * c).atan2(a * c - b * d), (b * c - a * d).atan2(a * c + b * d))
+    } else {
         let half_sum = b.atan2(a);
         let half_diff = d.atan2(c);
-        let eps = EulerSeq::gimbal_threshold::<T>();
-        let lock_zero = beta <= eps;
-        let lock_pi = beta >= T::PI - eps;
-        let (first, third) = if !(lock_zero || lock_pi) {
-            (wrap_pi(half_sum + half_diff), wrap_pi(half_sum - half_diff))
-        } else if seq.intrinsic {
+        if intrinsic {
             // Output third angle (γ) is 0: α carries α ± γ.
             (wrap_pi(T::TWO * if lock_zero { half_sum } else { half_diff }), T::ZERO)
         } else {
             // Output third angle is the intrinsic first (α): γ carries it.
             (T::ZERO, wrap_pi(T::TWO * if lock_zero { half_sum } else { -half_diff }))
-        };
-        let (middle, third) = if proper {
-            (beta, third)
-        } else {
-            // γ = −ε γ' (ε = +1 for even i-j-k).
-            (beta - T::FRAC_PI_2, if even { T::ZERO - third } else { third })
-        };
-        let out = if seq.intrinsic { [first, middle, third] } else { [third, middle, first] };
-        (out, lock_zero || lock_pi)
-    }
+        }
+    };
+    let (middle, third) = if proper {
+        (beta, third)
+    } else {
+        // γ = −ε γ' (ε = +1 for even i-j-k).
+        (beta - T::FRAC_PI_2, if even { T::ZERO - third } else { third })
+    };
+    let out = if intrinsic { [first, middle, third] } else { [third, middle, first] };
+    (out, lock_zero || lock_pi)
 }
