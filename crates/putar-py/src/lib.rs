@@ -657,6 +657,59 @@ impl SplineCore {
     }
 }
 
+/// Elements (n, 4) of the rotation group `name` ("I", "O", "T", "Dn", "Cn") about `axis`.
+#[pyfunction]
+fn group<'py>(py: Python<'py>, name: &str, axis: usize) -> PyResult<Out<'py>> {
+    let g = putar::RotationGroup::parse(name).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let els: Vec<DQuat> = g.elements(axis);
+    let out = new_out(py, &[els.len(), 4]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    for (k, q) in els.iter().enumerate() {
+        o[4 * k..4 * k + 4].copy_from_slice(&q.to_array());
+    }
+    drop(w);
+    Ok(out)
+}
+
+/// Reduction of quats (m, 4) by left (nl, 4) and right (nr, 4) groups (nl or nr may be 0 for
+/// "none") → (reduced (m, 4), left indices (m,), right indices (m,)) as float arrays.
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+fn reduce<'py>(
+    py: Python<'py>,
+    quat: Arr<'py>,
+    left: Arr<'py>,
+    right: Arr<'py>,
+) -> PyResult<(Out<'py>, Out<'py>, Out<'py>)> {
+    let q = data(&quat, 4, "quat")?;
+    let l = data(&left, 4, "left")?;
+    let r = data(&right, 4, "right")?;
+    let lq: Vec<DQuat> = (0..l.len() / 4).map(|i| quat_at(l, i)).collect();
+    let rq: Vec<DQuat> = (0..r.len() / 4).map(|i| quat_at(r, i)).collect();
+    let m = q.len() / 4;
+    let out = new_out(py, &[m, 4]);
+    let li = new_out(py, &[m]);
+    let ri = new_out(py, &[m]);
+    {
+        let mut w = out.readwrite();
+        let o = w.as_slice_mut()?;
+        let mut wl = li.readwrite();
+        let ol = wl.as_slice_mut()?;
+        let mut wr = ri.readwrite();
+        let or = wr.as_slice_mut()?;
+        py.allow_threads(|| {
+            for i in 0..m {
+                let (red, a, b) = quat_at(q, i).reduce_by(&lq, &rq);
+                o[4 * i..4 * i + 4].copy_from_slice(&red.to_array());
+                ol[i] = a as f64;
+                or[i] = b as f64;
+            }
+        });
+    }
+    Ok((out, li, ri))
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -680,6 +733,8 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slerp, m)?)?;
     m.add_function(wrap_pyfunction!(mean, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    m.add_function(wrap_pyfunction!(group, m)?)?;
+    m.add_function(wrap_pyfunction!(reduce, m)?)?;
     m.add_function(wrap_pyfunction!(from_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(as_davenport, m)?)?;
     Ok(())

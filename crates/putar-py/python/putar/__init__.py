@@ -366,10 +366,18 @@ class Rotation:
 
     @staticmethod
     def create_group(group, axis="Z"):
-        """The rotation group 'I', 'O', 'T', 'Dn' or 'Cn' (n ≥ 1) about ``axis``."""
-        from ._groups import create_group
-
-        return create_group(Rotation, group, axis=axis)
+        """The rotation group 'I' (icosahedral), 'O' (octahedral), 'T' (tetrahedral), 'Dn'
+        (dihedral) or 'Cn' (cyclic, n ≥ 1); ``axis`` is the main axis of Cn and Dn."""
+        if not isinstance(group, str):
+            raise ValueError("`group` argument must be a string")
+        permitted = ["x", "y", "z", "X", "Y", "Z"]
+        if axis not in permitted:
+            raise ValueError("`axis` must be one of " + ", ".join(permitted))
+        if not (group in ("I", "O", "T") or (group[:1] in ("C", "D") and group[1:].isdigit())):
+            raise ValueError("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'")
+        if group[:1] in ("C", "D") and int(group[1:]) < 1:
+            raise ValueError("Group order must be positive")
+        return Rotation._raw(_putar.group(group, "xyz".index(axis.lower())), False)
 
     # ----------------------------------------------------------------- conversions
     def as_quat(self, canonical=False, *, scalar_first=False):
@@ -590,10 +598,20 @@ class Rotation:
 
     def reduce(self, left=None, right=None, return_indices=False):
         """Reduce each rotation by the groups ``left``/``right`` to its smallest-magnitude
-        equivalent r' = l * r * rt."""
-        from ._groups import reduce
-
-        return reduce(self, left, right, return_indices)
+        equivalent l * r * rt (l from ``left``, rt from ``right``)."""
+        if left is None and right is None:
+            reduced, li, ri = self._quat.copy(), None, None
+        else:
+            empty = np.zeros((0, 4))
+            lq = _c(np.atleast_2d(left.as_quat())) if left is not None else empty
+            rq = _c(np.atleast_2d(right.as_quat())) if right is not None else empty
+            reduced, li, ri = _putar.reduce(_c(self._quat.reshape(-1, 4)), lq, rq)
+            li = li.astype(np.intp) if left is not None else None
+            ri = ri.astype(np.intp) if right is not None else None
+        rot = Rotation._raw(reduced, self._single)
+        if return_indices:
+            return rot, li, ri
+        return rot
 
     # ----------------------------------------------------------------- container protocol
     @property
