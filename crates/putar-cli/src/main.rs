@@ -110,7 +110,9 @@ struct ConvertArgs {
     /// Print only this representation.
     #[arg(long = "as", value_enum, value_name = "FORM")]
     as_form: Option<Form>,
-    /// Machine-readable output: one JSON object per rotation (JSON Lines for --stdin).
+    /// Machine-readable output: one JSON object per rotation (JSON Lines for --stdin), with
+    /// "frame", "degrees" (the unit of angles other than Unity's and Unreal's) and one key per
+    /// representation.
     #[arg(long)]
     json: bool,
     /// Digits after the decimal point in text output.
@@ -504,7 +506,8 @@ fn print_one(q: DQuat, forms: &[Form], target: Option<Frame>, ctx: &Ctx, json: b
             Some(f) => format!("\"{}\"", f.name),
             None => "null".into(),
         };
-        let _ = write!(s, "\"frame\":{frame}");
+        // Unity and Unreal angles are always degrees; this flag is for every other angle.
+        let _ = write!(s, "\"frame\":{frame},\"degrees\":{}", ctx.degrees);
         for o in &outs {
             let _ = write!(s, ",\"{}\":{}", o.key, json_out(o));
         }

@@ -130,7 +130,10 @@ fn every_output_form() {
     let aa = nums(&one("axis-angle", &[])["axis_angle"]);
     let (axis, angle) = q.to_axis_angle();
     assert!(DVec3::new(aa[0], aa[1], aa[2]).abs_diff_eq(axis, 1e-15) && (aa[3] - angle).abs() < 1e-15);
-    let rv = nums(&one("rotvec", &["--degrees"])["rotvec"]);
+    let rv_json = one("rotvec", &["--degrees"]);
+    assert_eq!(rv_json["degrees"], true);
+    assert_eq!(one("rotvec", &[])["degrees"], false);
+    let rv = nums(&rv_json["rotvec"]);
     assert!(DVec3::new(rv[0], rv[1], rv[2])
         .abs_diff_eq(q.to_rotation_vector() * 180.0 / std::f64::consts::PI, 1e-12));
     let e = one("euler", &["--out-seq", "ZYX"]);
