@@ -59,7 +59,7 @@ fn every_input_form_gives_the_library_rotation() {
             DQuat::from_euler(EulerSeq::ZXZ_EXTRINSIC, [0.1, -0.2, 0.3]),
         ),
         (vec!["--unity-euler", "90,0,0"], unity::euler(90.0, 0.0, 0.0)),
-        (vec!["--unreal-rotator", "10,-20,30"], Rotator::new(10.0, -20.0, 30.0).to_quat()),
+        (vec!["--unreal-rotator", "-10,-20,30"], Rotator::new(-10.0, -20.0, 30.0).to_quat()),
         (vec!["--godot-euler", "0.1,0.2,0.3"], godot::from_euler(DVec3::new(0.1, 0.2, 0.3), EulerOrder::YXZ)),
         (
             vec!["--godot-euler", "0.1,0.2,0.3", "--order", "XZY"],
