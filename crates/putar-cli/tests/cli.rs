@@ -66,8 +66,8 @@ fn every_input_form_gives_the_library_rotation() {
             godot::from_euler(DVec3::new(0.1, 0.2, 0.3), EulerOrder::XZY),
         ),
         (
-            vec!["--blender-euler", "ZYX", "0.1,0.2,0.3"],
-            blender::from_euler(DVec3::new(0.1, 0.2, 0.3), EulerOrder::ZYX),
+            vec!["--blender-euler", "ZYX", "-0.1,0.2,0.3"],
+            blender::from_euler(DVec3::new(-0.1, 0.2, 0.3), EulerOrder::ZYX),
         ),
         (vec!["--axis-angle", "0,0,3,90", "--degrees"], DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2)),
         (vec!["--axis-angle", "1,0,0,-0.5"], DQuat::from_rotation_x(-0.5)),
