@@ -278,12 +278,12 @@ fn read_rotation(
         Form::GodotEuler => {
             let v = v3("x,y,z")?;
             let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
-            (godot::from_euler(v, ctx.order_or(EulerOrder::YXZ)), Some(Frame::GODOT))
+            (godot::from_euler(v, ctx.order_or(godot::DEFAULT_ORDER)), Some(Frame::GODOT))
         }
         Form::BlenderEuler => {
             let order = match mode {
                 Some(m) => parse_order(arg, m)?,
-                None => ctx.order_or(EulerOrder::XYZ),
+                None => ctx.order_or(blender::DEFAULT_MODE),
             };
             let v = v3("x,y,z")?;
             let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
@@ -292,7 +292,7 @@ fn read_rotation(
         Form::ThreejsEuler => {
             let v = v3("x,y,z")?;
             let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
-            (threejs::set_from_euler(v, ctx.order_or(EulerOrder::XYZ)), Some(Frame::THREEJS))
+            (threejs::set_from_euler(v, ctx.order_or(threejs::DEFAULT_ORDER)), Some(Frame::THREEJS))
         }
         Form::AxisAngle => {
             let n = parse_numbers(arg, text, 4, "x,y,z,angle")?;
@@ -434,9 +434,9 @@ fn render(form: Form, q: DQuat, ctx: &Ctx) -> Out {
         }
         Form::GodotEuler | Form::BlenderEuler | Form::ThreejsEuler => {
             let (key, name, default) = match form {
-                Form::GodotEuler => ("godot_euler", "godot", EulerOrder::YXZ),
-                Form::BlenderEuler => ("blender_euler", "blender", EulerOrder::XYZ),
-                _ => ("threejs_euler", "three.js", EulerOrder::XYZ),
+                Form::GodotEuler => ("godot_euler", "godot", godot::DEFAULT_ORDER),
+                Form::BlenderEuler => ("blender_euler", "blender", blender::DEFAULT_MODE),
+                _ => ("threejs_euler", "three.js", threejs::DEFAULT_ORDER),
             };
             let order = ctx.order_or(default);
             let v = match form {

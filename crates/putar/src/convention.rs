@@ -447,7 +447,8 @@ pub enum EulerOrder {
     XYZ,
     /// X, Z, Y.
     XZY,
-    /// Y, X, Z (Godot's default).
+    /// Y, X, Z (Godot's default, hence `EulerOrder::default()`; three.js and Blender default to
+    /// XYZ: see [`threejs::DEFAULT_ORDER`], [`blender::DEFAULT_MODE`]).
     #[default]
     YXZ,
     /// Y, Z, X.
@@ -1070,6 +1071,9 @@ pub mod godot {
     use super::EulerOrder;
     use crate::{Error, Quaternion, Real, Vector3};
 
+    /// Godot's default Euler order (`EULER_ORDER_YXZ`).
+    pub const DEFAULT_ORDER: EulerOrder = EulerOrder::YXZ;
+
     /// `Basis.from_euler(euler, order)` as a quaternion: angles per axis (x, y, z) in radians,
     /// composed as the order says (YXZ: q = q_y q_x q_z).
     ///
@@ -1141,6 +1145,9 @@ pub mod blender {
     use super::EulerOrder;
     use crate::{Quaternion, Real, Vector3};
 
+    /// Blender's default rotation mode for objects (`XYZ` Euler).
+    pub const DEFAULT_MODE: EulerOrder = EulerOrder::XYZ;
+
     /// `Euler((x, y, z), mode).to_quaternion()`.
     ///
     /// ```
@@ -1171,6 +1178,9 @@ pub mod blender {
 pub mod threejs {
     use super::EulerOrder;
     use crate::{Matrix3, Quaternion, Real, Vector3};
+
+    /// three.js's default `Euler` order (`'XYZ'`).
+    pub const DEFAULT_ORDER: EulerOrder = EulerOrder::XYZ;
 
     /// `Quaternion.setFromEuler(new Euler(x, y, z, order))`.
     ///
