@@ -418,3 +418,28 @@ proptest::proptest! {
         proptest::prop_assert!(DQuat::from_euler(seq, r).angle_between(q) < 1e-14);
     }
 }
+
+#[test]
+fn f32_exact_gimbal_lock_is_detected() {
+    // f32 inputs with the middle angle exactly at its limit: the 1e-6 threshold catches the
+    // rounding noise, the third angle is 0, and the rotation is kept.
+    let mut n = 0;
+    for seq in EulerSeq::ALL {
+        let (lo, hi) = middle_range(seq);
+        for i in -12..=12 {
+            for k in -12..=12 {
+                for b in [lo as f32, hi as f32] {
+                    let a = [i as f32 * 0.26, b, k as f32 * 0.26];
+                    let q = Quat::from_euler(seq, a);
+                    let (r, lock) = q.to_euler(seq);
+                    assert!(lock && r[2] == 0.0, "{seq} {a:?} → {r:?}");
+                    assert!((r[1] - b).abs() < 5e-7);
+                    let back = Quat::from_euler(seq, r).cast::<f64>();
+                    assert!(back.angle_between(q.cast::<f64>()) < 2e-6, "{seq} {a:?}");
+                    n += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(n, 24 * 25 * 25 * 2);
+}
