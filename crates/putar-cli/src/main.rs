@@ -2,7 +2,7 @@
 //! and representations. All rotation math is in the `putar` crate; this is parsing and printing.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use putar::convention::{blender, godot, threejs, unity, unreal::Rotator, EulerOrder};
+use putar::convention::{blender, godot, source::QAngle, threejs, unity, unreal::Rotator, EulerOrder};
 use putar::{DMat3, DQuat, DVec3, EulerSeq, Frame};
 use std::fmt::Write as _;
 use std::io::{BufRead, Write};
@@ -23,7 +23,7 @@ Examples:
   printf '0,0,0,1\\n0,0.7071068,0,0.7071068\\n' | putar convert --stdin --from gltf --to unity --as quat
 
 Inputs are read in the --from frame (engine-specific inputs such as --unity-euler are in their
-engine's frame). Unity and Unreal angles are always degrees; other angles are radians unless
+engine's frame). Unity, Unreal and Source angles are always degrees; other angles are radians unless
 --degrees is given. Matrices are 9 numbers row by row (a rotation acting on column vectors);
 one more than 1e-3 from orthonormal is rejected unless --nearest is given.
 With --stdin (or -), each line holds one rotation in the --stdin-as form (default quat), numbers
@@ -61,6 +61,9 @@ struct ConvertArgs {
     /// Unreal FRotator pitch,yaw,roll in degrees.
     #[arg(long, value_name = "PITCH,YAW,ROLL", allow_hyphen_values = true, group = "input")]
     unreal_rotator: Option<String>,
+    /// Source QAngle pitch,yaw,roll in degrees.
+    #[arg(long, value_name = "PITCH,YAW,ROLL", allow_hyphen_values = true, group = "input")]
+    source_qangle: Option<String>,
     /// Godot Euler angles x,y,z (order from --order, default YXZ).
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, group = "input")]
     godot_euler: Option<String>,
@@ -139,6 +142,8 @@ enum Form {
     /// Unreal FRotator pitch, yaw, roll (degrees).
     #[value(alias = "unreal-rotator")]
     Rotator,
+    /// Source QAngle pitch, yaw, roll (degrees).
+    SourceQangle,
     /// Godot Euler angles in --order (default YXZ).
     GodotEuler,
     /// Blender Euler angles in --order (default XYZ).
@@ -275,6 +280,10 @@ fn read_rotation(
             let v = v3("pitch,yaw,roll degrees")?;
             (Rotator::new(v.x, v.y, v.z).to_quat(), Some(Frame::UNREAL))
         }
+        Form::SourceQangle => {
+            let v = v3("pitch,yaw,roll degrees")?;
+            (QAngle::new(v.x, v.y, v.z).to_quat(), Some(Frame::SOURCE))
+        }
         Form::GodotEuler => {
             let v = v3("x,y,z")?;
             let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
@@ -362,6 +371,7 @@ fn engine_of(form: Form) -> Option<Frame> {
     match form {
         Form::UnityEuler => Some(Frame::UNITY),
         Form::Rotator => Some(Frame::UNREAL),
+        Form::SourceQangle => Some(Frame::SOURCE),
         Form::GodotEuler => Some(Frame::GODOT),
         Form::BlenderEuler => Some(Frame::BLENDER),
         Form::ThreejsEuler => Some(Frame::THREEJS),
@@ -379,6 +389,7 @@ fn flag_name(form: Form) -> &'static str {
         Form::Euler => "euler",
         Form::UnityEuler => "unity-euler",
         Form::Rotator => "rotator",
+        Form::SourceQangle => "source-qangle",
         Form::GodotEuler => "godot-euler",
         Form::BlenderEuler => "blender-euler",
         Form::ThreejsEuler => "threejs-euler",
@@ -430,6 +441,14 @@ fn render(form: Form, q: DQuat, ctx: &Ctx) -> Out {
                 "unreal_rotator",
                 "unreal rotator (pitch, yaw, roll degrees)".into(),
                 vec![r.pitch, r.yaw, r.roll],
+            )
+        }
+        Form::SourceQangle => {
+            let a = QAngle::from_quat(q);
+            mk(
+                "source_qangle",
+                "source qangle (pitch, yaw, roll degrees)".into(),
+                vec![a.pitch, a.yaw, a.roll],
             )
         }
         Form::GodotEuler | Form::BlenderEuler | Form::ThreejsEuler => {
@@ -576,6 +595,8 @@ fn run(cli: Cli) -> Res<()> {
         Some((Form::UnityEuler, "--unity-euler", t, None))
     } else if let Some(t) = a.unreal_rotator {
         Some((Form::Rotator, "--unreal-rotator", t, None))
+    } else if let Some(t) = a.source_qangle {
+        Some((Form::SourceQangle, "--source-qangle", t, None))
     } else if let Some(t) = a.godot_euler {
         Some((Form::GodotEuler, "--godot-euler", t, None))
     } else if let Some(mut v) = a.blender_euler {
@@ -599,7 +620,7 @@ fn run(cli: Cli) -> Res<()> {
         None if stdin => (a.stdin_as, "--stdin-as"),
         None => {
             return fail(
-                "convert needs a rotation: one of --quat, --wxyz, --euler, --unity-euler, --unreal-rotator, --godot-euler, --blender-euler, --axis-angle, --rotvec, --matrix, or --stdin",
+                "convert needs a rotation: one of --quat, --wxyz, --euler, --unity-euler, --unreal-rotator, --source-qangle, --godot-euler, --blender-euler, --axis-angle, --rotvec, --matrix, or --stdin",
             )
         }
     };
@@ -648,6 +669,7 @@ fn run(cli: Cli) -> Res<()> {
             match target {
                 Some(t) if t == Frame::UNITY => v.push(Form::UnityEuler),
                 Some(t) if t == Frame::UNREAL => v.push(Form::Rotator),
+                Some(t) if t == Frame::SOURCE => v.push(Form::SourceQangle),
                 Some(t) if t == Frame::GODOT => v.push(Form::GodotEuler),
                 Some(t) if t == Frame::BLENDER => v.push(Form::BlenderEuler),
                 Some(t) if t == Frame::THREEJS => v.push(Form::ThreejsEuler),

@@ -3,7 +3,7 @@
 
 use assert_cmd::Command;
 use predicates::prelude::*;
-use putar::convention::{blender, godot, unity, unreal::Rotator, EulerOrder};
+use putar::convention::{blender, godot, source::QAngle, unity, unreal::Rotator, EulerOrder};
 use putar::{DMat3, DQuat, DVec3, EulerSeq, Frame};
 use serde_json::Value;
 
@@ -60,6 +60,7 @@ fn every_input_form_gives_the_library_rotation() {
         ),
         (vec!["--unity-euler", "90,0,0"], unity::euler(90.0, 0.0, 0.0)),
         (vec!["--unreal-rotator", "-10,-20,30"], Rotator::new(-10.0, -20.0, 30.0).to_quat()),
+        (vec!["--source-qangle", "10,-20,30"], QAngle::new(10.0, -20.0, 30.0).to_quat()),
         (vec!["--godot-euler", "0.1,0.2,0.3"], godot::from_euler(DVec3::new(0.1, 0.2, 0.3), EulerOrder::YXZ)),
         (
             vec!["--godot-euler", "0.1,0.2,0.3", "--order", "XZY"],
@@ -295,7 +296,7 @@ fn bad_input_names_the_argument() {
     );
     fails_with(
         &[],
-        "convert needs a rotation: one of --quat, --wxyz, --euler, --unity-euler, --unreal-rotator, --godot-euler, --blender-euler, --axis-angle, --rotvec, --matrix, or --stdin",
+        "convert needs a rotation: one of --quat, --wxyz, --euler, --unity-euler, --unreal-rotator, --source-qangle, --godot-euler, --blender-euler, --axis-angle, --rotvec, --matrix, or --stdin",
     );
     fails_with(
         &["--quat", "0,0,0,1", "extra"],

@@ -10,7 +10,7 @@
 //! matrix conjugated by a reflection is the rotation about the mirrored axis the other way).
 //! Every step is a sign change or a swap, so converting there and back is exact.
 //!
-//! Presets ([`unity`], [`unreal`], [`godot`], [`blender`], [`threejs`], [`gltf`]) are thin
+//! Presets ([`unity`], [`unreal`], [`godot`], [`blender`], [`threejs`], [`gltf`], [`source`]) are thin
 //! wrappers over the core with the engines' units: degrees only where the engine uses degrees.
 //!
 //! ```
@@ -1247,6 +1247,68 @@ pub mod threejs {
     /// ```
     pub fn apply_quaternion<T: Real>(v: Vector3<T>, q: Quaternion<T>) -> Vector3<T> {
         q.rotate(v)
+    }
+}
+
+/// Source engine `QAngle` (degrees). Source's frame is [`Frame::SOURCE`]: +X forward, +Y left,
+/// +Z up, right-handed.
+pub mod source {
+    use super::{deg, rad};
+    use crate::{EulerSeq, Quaternion, Real};
+
+    /// `QAngle(pitch, yaw, roll)` in degrees: positive pitch looks down, positive yaw turns
+    /// left, positive roll lifts the left side; applied roll, then pitch, then yaw:
+    /// q = q_z(yaw) q_y(pitch) q_x(roll) (Source's `AngleMatrix`).
+    ///
+    /// ```
+    /// use putar::{convention::source::QAngle, DVec3};
+    /// let q = QAngle::new(0.0f64, 90.0, 0.0).to_quat();
+    /// assert!((q * DVec3::X).abs_diff_eq(DVec3::Y, 1e-15)); // yaw 90° faces +Y (left)
+    /// ```
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    pub struct QAngle<T> {
+        /// Pitch, degrees (positive looks down).
+        pub pitch: T,
+        /// Yaw, degrees (positive turns left).
+        pub yaw: T,
+        /// Roll, degrees.
+        pub roll: T,
+    }
+
+    impl<T: Real> QAngle<T> {
+        /// `QAngle(pitch, yaw, roll)`.
+        ///
+        /// ```
+        /// let a = putar::convention::source::QAngle::new(1.0f32, 2.0, 3.0);
+        /// assert_eq!((a.pitch, a.yaw, a.roll), (1.0, 2.0, 3.0));
+        /// ```
+        pub const fn new(pitch: T, yaw: T, roll: T) -> Self {
+            Self { pitch, yaw, roll }
+        }
+
+        /// `AngleQuaternion`: q = q_z(yaw) q_y(pitch) q_x(roll).
+        ///
+        /// ```
+        /// use putar::{convention::source::QAngle, DVec3};
+        /// let q = QAngle::new(30.0f64, 0.0, 0.0).to_quat();
+        /// assert!((q * DVec3::X).z < 0.0); // positive pitch looks down
+        /// ```
+        pub fn to_quat(self) -> Quaternion<T> {
+            Quaternion::from_euler(EulerSeq::ZYX, [rad(self.yaw), rad(self.pitch), rad(self.roll)])
+        }
+
+        /// The angles of a rotation: pitch in [−90, 90], yaw and roll in [−180, 180]; at
+        /// pitch ±90 roll is 0 and yaw carries the rest.
+        ///
+        /// ```
+        /// use putar::convention::source::QAngle;
+        /// let a = QAngle::from_quat(QAngle::new(10.0f64, -20.0, 30.0).to_quat());
+        /// assert!((a.pitch - 10.0).abs() < 1e-12 && (a.yaw + 20.0).abs() < 1e-12 && (a.roll - 30.0).abs() < 1e-12);
+        /// ```
+        pub fn from_quat(q: Quaternion<T>) -> Self {
+            let ([y, p, r], _) = q.to_euler(EulerSeq::ZYX);
+            Self { pitch: deg(p), yaw: deg(y), roll: deg(r) }
+        }
     }
 }
 

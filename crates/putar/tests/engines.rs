@@ -1,7 +1,9 @@
 //! Engine frames and presets: frame changes (exactness, handedness, converted rotations
 //! rotate converted vectors), hand-written basis changes, and each engine's rules.
 
-use putar::convention::{blender, gltf, godot, threejs, unity, unreal, unreal::Rotator, EulerOrder};
+use putar::convention::{
+    blender, gltf, godot, source::QAngle, threejs, unity, unreal, unreal::Rotator, EulerOrder,
+};
 use putar::{DMat3, DQuat, DVec3, Error, Frame, Handedness, Quat, SignedAxis};
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
 
@@ -468,4 +470,33 @@ fn threejs_closed_forms() {
     assert!(threejs::slerp(DQuat::IDENTITY, q, 0.5).abs_diff_eq(DQuat::from_rotation_y(PI / 4.0), 1e-15));
     let u = threejs::set_from_unit_vectors(DVec3::Y, -DVec3::Y);
     assert!((u * DVec3::Y).abs_diff_eq(-DVec3::Y, 1e-15));
+}
+
+#[test]
+fn source_qangle_and_unreal_rotator_describe_the_same_motions() {
+    // Source's AngleMatrix: forward = (cp·cy, cp·sy, −sp), left = (sr·sp·cy − cr·sy, sr·sp·sy + cr·cy, sr·cp).
+    let mut rng = Rng(11);
+    for _ in 0..5000 {
+        let (p, y, r) = (rng.range(-89.0, 89.0), rng.range(-179.0, 179.0), rng.range(-179.0, 179.0));
+        let q = QAngle::new(p, y, r).to_quat();
+        let (sp, cp) = p.to_radians().sin_cos();
+        let (sy, cy) = y.to_radians().sin_cos();
+        let (sr, cr) = r.to_radians().sin_cos();
+        assert!((q * DVec3::X).abs_diff_eq(DVec3::new(cp * cy, cp * sy, -sp), 1e-15));
+        assert!((q * DVec3::Y)
+            .abs_diff_eq(DVec3::new(sr * sp * cy - cr * sy, sr * sp * sy + cr * cy, sr * cp), 1e-15));
+        let back = QAngle::from_quat(q);
+        assert!(
+            (back.pitch - p).abs() < 1e-10 && (back.yaw - y).abs() < 1e-10 && (back.roll - r).abs() < 1e-10
+        );
+        // Unreal (left-handed, +Y right) and Source (right-handed, +Y left) are one mirror apart:
+        // Unreal's nose-up pitch and right turn are Source's negative pitch and yaw; both
+        // engines' positive roll lowers the right side.
+        let ue = Rotator::new(p, y, r).to_quat();
+        let a = QAngle::from_quat(Frame::UNREAL.to(Frame::SOURCE).quat(ue));
+        assert!(
+            (a.pitch + p).abs() < 1e-10 && (a.yaw + y).abs() < 1e-10 && (a.roll - r).abs() < 1e-10,
+            "{a:?} vs ({p}, {y}, {r})"
+        );
+    }
 }
