@@ -118,10 +118,16 @@ fn from_quat<'py>(py: Python<'py>, quat: Arr<'py>, scalar_first: bool, normalize
             }
             if normalize {
                 let n = v.length();
-                if !(n > 0.0) {
-                    bad.store(true, std::sync::atomic::Ordering::Relaxed);
+                if n > 0.0 && n.is_finite() {
+                    v = v / n;
+                } else {
+                    // Squares under- or overflowed (|q| near 1e±160): the core's rescaling
+                    // normalize is exact there; zero and NaN norms are errors, as in scipy.
+                    if !(v.length_scaled() > 0.0) {
+                        bad.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                    v = v.normalize();
                 }
-                v = v / n;
             }
             put_quat(o, v);
         })

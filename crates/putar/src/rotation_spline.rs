@@ -155,9 +155,10 @@ impl<T: Real> RotationSpline<T> {
         let dt: Vec<T> = (1..n).map(|i| times[i] - times[i - 1]).collect();
         let rv: Vec<Vector3<T>> =
             (0..n - 1).map(|i| relative(keys[i], keys[i + 1]).to_rotation_vector()).collect();
-        // rates[i]: angular rate at key i (i = 0..n-1); start from the chord rates.
-        let mut rates: Vec<Vector3<T>> = (0..n - 1).map(|i| rv[i] / dt[i]).collect();
-        rates.push(rv[n - 2] / dt[n - 2]);
+        // rates[i]: angular rate at key i. Key 0 takes the first chord rate, key i ≥ 1 starts
+        // from the chord rate of the segment ending there (the last key keeps it).
+        let mut rates: Vec<Vector3<T>> = alloc::vec![rv[0] / dt[0]];
+        rates.extend((0..n - 1).map(|i| rv[i] / dt[i]));
         if n > 2 {
             Self::solve_rates(&dt, &rv, &mut rates);
         }

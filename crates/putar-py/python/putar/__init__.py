@@ -637,7 +637,9 @@ class Rotation:
             raise TypeError("Single rotation is not subscriptable.")
         if isinstance(indexer, np.ndarray) and indexer.dtype.kind in "iu" and self._quat.shape[0] == 0:
             raise IndexError("cannot do a non-empty take from an empty axes.")
-        q = self._quat[indexer]
+        # Like scipy: the index applies to the leading axes as one item (a tuple index is a
+        # fancy index along axis 0).
+        q = self._quat[indexer, ...]
         if q.ndim == 1:
             return Rotation._raw(q.copy(), True)
         return Rotation._raw(np.array(q, copy=True), False)
