@@ -360,8 +360,8 @@ impl<T: Real> Quaternion<T> {
     /// [`EulerSeq::gimbal_threshold`] of ±π/2, resp. 0 or π) only the sum or difference of
     /// the outer angles is defined: the third angle is set to 0 and the first carries the whole
     /// rotation, as scipy does. The rotation is always reproduced by
-    /// [`Quaternion::from_euler`]. `self` need not be unit (any scale whose squared components
-    /// stay in the normal range: about 1e±150 for f64, 1e±18 for f32); NaN in gives NaN out.
+    /// [`Quaternion::from_euler`]. `self` need not be unit: any non-zero finite scale works
+    /// (huge and tiny ones are rescaled first); zero, NaN or infinite components give NaN.
     ///
     /// Computed straight from the quaternion with Bernardes & Viollet's method (three `atan2`,
     /// two `sqrt`): accurate in every range, including the middle angle near ±π/2.
@@ -450,6 +450,10 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
     let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
     let nab = a * a + b * b;
     let ncd = c * c + d * d;
+    let n2 = nab + ncd; // 2|q|²
+    if !(n2 >= T::TINY_SQUARED && n2 <= T::HUGE_SQUARED) {
+        return decompose_rescaled::<T, I, J, K>(q, intrinsic);
+    }
     // β = 2 atan2(|(c, d)|, |(a, b)|) ∈ [0, π]: accurate everywhere, unlike acos/asin.
     let beta = T::TWO * ncd.sqrt().atan2(nab.sqrt());
     let eps = EulerSeq::gimbal_threshold::<T>();
@@ -478,4 +482,20 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
     };
     let out = if intrinsic { [first, middle, third] } else { [third, middle, first] };
     (out, lock_zero || lock_pi)
+}
+
+/// [`decompose`] for quaternions whose squared norm would overflow or underflow (and for zero,
+/// NaN or infinite ones, which have no angles: NaN out).
+#[cold]
+#[inline(never)]
+fn decompose_rescaled<T: Real, const I: usize, const J: usize, const K: usize>(
+    q: Quaternion<T>,
+    intrinsic: bool,
+) -> ([T; 3], bool) {
+    let m = q.max_abs();
+    if !(m > T::ZERO) || !m.is_finite() || q.is_nan() {
+        return ([T::NAN; 3], false);
+    }
+    // Dividing by the largest component brings 2|q|² into [2, 8]: no second rescale.
+    decompose::<T, I, J, K>(q / m, intrinsic)
 }

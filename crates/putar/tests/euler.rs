@@ -260,6 +260,28 @@ fn scale_invariance_and_nan() {
     for i in 0..3 {
         assert!((a[i] - b[i]).abs() < 1e-14 && angle_diff(a[i], c[i]) < 1e-14);
     }
+    // Huge and tiny scales (squared norms beyond the range of the type) are rescaled.
+    for seq in EulerSeq::ALL {
+        let q = DQuat::from_euler(seq, [0.3, if seq.is_proper() { 1.1 } else { -0.4 }, 2.5]);
+        let (a, _) = q.to_euler(seq);
+        for scale in [1e-200, 1e-160, 1e160, 1e200] {
+            let (b, lock) = (q * scale).to_euler(seq);
+            assert!(
+                !lock && (0..3).all(|i| (a[i] - b[i]).abs() < 1e-14),
+                "{seq} × {scale:e}: {b:?} vs {a:?}"
+            );
+        }
+        let q32 = Quat::from_euler(seq, [0.3, if seq.is_proper() { 1.1 } else { -0.4 }, 2.5]);
+        let (a32, _) = q32.to_euler(seq);
+        for scale in [1e-30f32, 1e-20, 1e20, 1e30] {
+            let (b, _) = (q32 * scale).to_euler(seq);
+            assert!((0..3).all(|i| (a32[i] - b[i]).abs() < 1e-6), "{seq} × {scale:e}: {b:?} vs {a32:?}");
+        }
+        for bad in [DQuat::ZERO, DQuat::from_xyzw(f64::INFINITY, 0.0, 0.0, 1.0)] {
+            let (n, lock) = bad.to_euler(seq);
+            assert!(n.iter().all(|v| v.is_nan()) && !lock, "{seq}: {bad:?} → {n:?}");
+        }
+    }
     let (n, lock) = DQuat::NAN.to_euler(EulerSeq::XYZ);
     assert!(n.iter().all(|v| v.is_nan()) && !lock);
     assert!(DQuat::from_euler(EulerSeq::XYZ, [f64::NAN, 0.0, 0.0]).is_nan());
