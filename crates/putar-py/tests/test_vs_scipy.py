@@ -208,7 +208,8 @@ def test_nd_shapes_and_broadcasting():
     assert same_rotation((p * PR.from_quat(other)).as_quat(), (s * SR.from_quat(other)).as_quat(), 1e-15)[0]
     assert p[1][2].shape == s[1][2].shape == (4,)
     assert p[[1, 0]].shape == s[[1, 0]].shape == (2, 3, 4)
-    assert p[0, 0, 0].single and s[0, 0, 0].single
+    assert p[0][0][0].single and s[0][0][0].single
+    assert p[0, 0, 0].shape == s[0, 0, 0].shape == (3, 3, 4)
     for axis in [None, 0, 1, (0, 2), -1]:
         a = p.mean(axis=axis).as_matrix()
         b = s.mean(axis=axis).as_matrix()
