@@ -103,6 +103,10 @@ export class Renderer {
     this.head = this.mesh(box([-0.22, 1.25, -0.2], [0.22, 1.65, 0.2]));
     this.nose = this.mesh(box([-0.08, 1.38, 0.2], [0.08, 1.5, 0.45]));
     this.marker = this.mesh(box([-0.3, 0, -0.3], [0.3, 2.4, 0.3]));
+    // The ◆ on top of the marker: an octahedron, drawn unlit (its normals are unused).
+    const oct = [[0, 3.4, 0], [0, 2.6, 0], [0.32, 3, 0], [-0.32, 3, 0], [0, 3, 0.32], [0, 3, -0.32]];
+    const octFaces = [[0, 2, 4], [0, 4, 3], [0, 3, 5], [0, 5, 2], [1, 4, 2], [1, 3, 4], [1, 5, 3], [1, 2, 5]];
+    this.diamond = this.mesh(octFaces.flatMap((f) => f.flatMap((i) => [...oct[i], 0, 1, 0])));
     this.slerpPath = this.dynamicMesh();
     this.eulerPath = this.dynamicMesh();
     gl.enable(gl.DEPTH_TEST);
@@ -181,6 +185,7 @@ export class Renderer {
     this.draw(this.head, [0.85, 0.78, 0.62, 1], f.character, gl.TRIANGLES, true);
     this.draw(this.nose, [0.95, 0.55, 0.2, 1], f.character, gl.TRIANGLES, true);
     this.draw(this.marker, [0.95, 0.85, 0.15, 1], f.marker, gl.TRIANGLES, true);
+    this.draw(this.diamond, [1, 0.62, 0.1, 1], f.marker, gl.TRIANGLES, false);
     // The swing paths are drawn on top so they are never hidden by the character.
     gl.disable(gl.DEPTH_TEST);
     if (this.eulerPath.count > 1) {

@@ -43,10 +43,16 @@ const reset = () => hook(() => window.__putarTest.reset());
 const step = (dt, n) => hook(([d, k]) => window.__putarTest.step(d, k), [dt, n]);
 const pixels = () => hook(() => window.__putarTest.pixels());
 
-/** Rotation angle between two unit quaternions given as [x, y, z, w] (q and −q are equal). */
+/**
+ * Rotation angle between two unit quaternions given as [x, y, z, w] (q and −q are equal):
+ * 4·atan2(|a − b|, |a + b|) with b put on a's hemisphere (the 4-D angle between a and b is
+ * half the rotation angle, and atan2 of the chords gives half of that), accurate when tiny.
+ */
 function angleBetween(a, b) {
-  const dot = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
-  return 2 * Math.acos(Math.min(1, dot));
+  const s = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0 ? -1 : 1;
+  const diff = Math.hypot(...a.map((v, i) => v - s * b[i]));
+  const sum = Math.hypot(...a.map((v, i) => v + s * b[i]));
+  return 4 * Math.atan2(diff, sum);
 }
 
 const maxAbsDiff = (a, b) => Math.max(...a.map((v, i) => Math.abs(v - b[i])));
@@ -154,7 +160,7 @@ describe('putar camera demo in Chromium', () => {
     assert.ok(maxAbsDiff(col2, expected) < 2e-4, `matrix column 2 ${col2} vs ${expected}`);
   });
 
-  test('the page runs putar: the camera matches a native replay of the same inputs within 1e-5', async () => {
+  test('the page runs putar: the camera matches a native replay of the same inputs within 1e-5', async (t) => {
     const script = [
       'viewport 1280 720',
       'drag 140 -35',
@@ -179,6 +185,7 @@ describe('putar camera demo in Chromium', () => {
     const native = replayNatively(script);
     const diff = maxAbsDiff(web.quat, native.quat);
     assert.ok(diff <= 1e-5, `camera quaternion web ${web.quat} vs native ${native.quat} (max diff ${diff})`);
+    t.diagnostic(`max |page − native| over the quaternion components: ${diff.toExponential(2)}`);
     assert.ok(maxAbsDiff(web.target, native.target) <= 1e-5);
     assert.ok(maxAbsDiff(web.character, native.character) <= 1e-4, `${web.character} vs ${native.character}`);
     assert.ok(maxAbsDiff(web.position, native.position) <= 1e-4, `${web.position} vs ${native.position}`);
@@ -297,7 +304,7 @@ describe('putar camera demo in Chromium', () => {
     assert.equal(pSlerp.cyan, 0);
   });
 
-  test('the same inputs at 30, 60 and 144 frames per second end in the same orientation (1e-4 rad)', async () => {
+  test('the same inputs at 30, 60 and 144 frames per second end in the same orientation (1e-4 rad)', async (t) => {
     const run = async (fps) => {
       await reset();
       await drag(220, 70);
@@ -311,8 +318,9 @@ describe('putar camera demo in Chromium', () => {
     const results = [];
     for (const fps of [30, 60, 144]) results.push(await run(fps));
     assert.ok(results[0].swing > 0.05, 'compared mid-swing, not at rest');
-    for (const r of results.slice(1)) {
+    for (const [i, r] of results.slice(1).entries()) {
       const a = angleBetween(results[0].quat, r.quat);
+      t.diagnostic(`${[60, 144][i]} fps vs 30 fps: ${a.toExponential(2)} rad`);
       assert.ok(a < 1e-4, `orientation differs by ${a} rad`);
       assert.ok(maxAbsDiff(results[0].character, r.character) < 1e-3);
     }
