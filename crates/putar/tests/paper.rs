@@ -654,3 +654,45 @@ fn display_uses_paper_notation() {
     assert_eq!(format!("{:.3}", q1::<f64>().inverse()), "0.033 - 0.067i - 0.100j - 0.133k");
     assert_eq!(format!("{}", putar::Quat::IDENTITY), "1 + 0i + 0j + 0k");
 }
+
+// ---------------------------------------------------------------------------------------------
+// III.C — the game-engine functions the paper lists (Unity's Quaternion, Unreal's FQuat)
+// ---------------------------------------------------------------------------------------------
+
+fn engine_functions<T: Real>() {
+    let tol = eps::<T>() * T::from_f64(4.0);
+    let q = Quaternion::<T>::from_axis_angle(v::<T>(2.0, 3.0, 6.0) / T::from_f64(7.0), T::from_f64(0.9));
+    let p = v::<T>(0.3, -1.2, 2.5);
+    // Quaternion.identity leaves every vector alone.
+    assert_eq!(Quaternion::<T>::IDENTITY * p, p);
+    // FQuat::GetAxisX/Y/Z are the images of the unit axes: the matrix columns.
+    let m = q.to_mat3();
+    assert!(q.axis_x().abs_diff_eq(m.col(0), tol) && q.axis_x().abs_diff_eq(q * Vector3::X, tol));
+    assert!(q.axis_y().abs_diff_eq(m.col(1), tol) && q.axis_y().abs_diff_eq(q * Vector3::Y, tol));
+    assert!(q.axis_z().abs_diff_eq(m.col(2), tol) && q.axis_z().abs_diff_eq(q * Vector3::Z, tol));
+    // FQuat::Inverse of a unit quaternion is its conjugate; Normalized is q/‖q‖.
+    assert!(q.inverse().abs_diff_eq(q.conjugate(), tol));
+    assert!((q1::<T>() * T::from_f64(3.0)).normalize().abs_diff_eq(q1::<T>().normalize(), tol));
+    // Quaternion.Angle: the angle of the rotation between them (±q alike).
+    let a = Quaternion::<T>::from_rotation_y(T::from_f64(0.25));
+    let b = Quaternion::<T>::from_rotation_y(T::from_f64(1.0));
+    assert!((a.angle_between(b) - T::from_f64(0.75)).abs() <= tol);
+    assert!((a.angle_between(-b) - T::from_f64(0.75)).abs() <= tol);
+    // Quaternion.FromToRotation turns the first direction onto the second.
+    let (from, to) = (v::<T>(1.0, 2.0, -1.0), v::<T>(-3.0, 0.5, 2.0));
+    let ft = Quaternion::from_to_rotation(from, to);
+    assert!((ft * from.normalize()).abs_diff_eq(to.normalize(), tol));
+    // Quaternion.LookRotation: +Z onto forward, +Y towards up.
+    let (forward, up) = (v::<T>(1.0, 0.0, 1.0), Vector3::Y);
+    let look = Quaternion::look_rotation(forward, up);
+    assert!((look * Vector3::Z).abs_diff_eq(forward.normalize(), tol));
+    let new_up = look * Vector3::Y;
+    assert!(new_up.dot(forward).abs() <= tol && new_up.dot(up) > T::from_f64(0.99));
+    // Quaternion.Slerp / FQuat::Slerp: half way between a and b is the mean angle.
+    assert!(a.slerp(b, T::HALF).abs_diff_eq(Quaternion::from_rotation_y(T::from_f64(0.625)), tol));
+}
+
+#[test]
+fn paper_iii_c_game_engine_functions() {
+    both(engine_functions::<f32>, engine_functions::<f64>);
+}
