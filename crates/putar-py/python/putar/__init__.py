@@ -53,7 +53,7 @@ def _broadcastable(s1, s2):
         return False
 
 
-def _check_seq(seq, max_len=3, exact=False):
+def _check_seq(seq, max_len=3, exact=False, upto=False):
     if not isinstance(seq, str):
         raise TypeError(f"Expected `seq` to be a string, got {type(seq).__name__}")
     n = len(seq)
@@ -62,7 +62,7 @@ def _check_seq(seq, max_len=3, exact=False):
             raise ValueError(f"Expected 3 axes, got {seq}.")
     elif n < 1 or n > max_len:
         raise ValueError(
-            "Expected axis specification to be a non-empty string of up to 3 characters, "
+            f"Expected axis specification to be a non-empty string of {'upto' if upto else 'up to'} 3 characters, "
             f"got {seq}"
         )
     intrinsic = re.match(r"^[XYZ]{1,3}$", seq) is not None
@@ -185,7 +185,8 @@ class Rotation:
         """Initialize from rotation vectors (axis × angle), ``(3,)`` or ``(..., 3)``."""
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {v.shape}")
+            want = "(3,) or (N, 3)" if v.ndim < 3 else "(..., 3)"
+            raise ValueError(f"Expected `rot_vec` to have shape {want}, got {v.shape}")
         return Rotation._raw(_putar.from_rotvec(_c(v), math.pi / 180 if degrees else 1.0))
 
     @staticmethod
@@ -193,7 +194,8 @@ class Rotation:
         """Initialize from modified Rodrigues parameters ``(3,)`` or ``(..., 3)``."""
         v = _f64(mrp)
         if v.ndim == 0 or v.shape[-1] != 3:
-            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {v.shape}")
+            want = "(3,) or (N, 3)" if v.ndim < 3 else "(..., 3)"
+            raise ValueError(f"Expected `mrp` to have shape {want}, got {v.shape}")
         return Rotation._raw(_putar.from_mrp(_c(v)))
 
     @staticmethod
@@ -201,8 +203,8 @@ class Rotation:
         """Initialize from Euler angles. ``seq``: up to 3 letters, lowercase extrinsic
         ('xyz') or uppercase intrinsic ('XYZ'); ``angles`` shape ``(len(seq),)`` for one
         rotation or ``(..., len(seq))`` (a scalar or ``(N,)`` for a 1-letter sequence)."""
-        _check_seq(seq)
         a = _f64(angles)
+        _check_seq(seq, upto=a.ndim < 3)
         n = len(seq)
         if a.ndim == 0:
             a = a[None]
@@ -245,6 +247,11 @@ class Rotation:
         if degrees:
             a = np.deg2rad(a)
         if not _broadcastable(ax.shape[:-1], a.shape) or ax.shape[-2] != a.shape[-1]:
+            if ax.ndim < 3 and a.ndim < 2:
+                raise ValueError(
+                    f"Expected `angles` to match number of axes, got {a.shape[-1]} angles "
+                    f"and {n} axes."
+                )
             raise ValueError(
                 f"Expected `angles` to match number of axes, got {a.shape} angles "
                 f"and {ax.shape} axes."
@@ -419,6 +426,8 @@ class Rotation:
         extrinsic = _check_order(order)
         ax = _f64(axes)
         if ax.ndim < 2 or ax.shape[-2] != 3:
+            if ax.ndim == 2 and self._quat.ndim < 3:
+                raise ValueError(f"Expected 3 axes, got {ax.shape[0]}.")
             raise ValueError(f"Expected 3 axes, got {ax.shape}.")
         if ax.shape[-1] != 3:
             raise ValueError("Axes must be vectors of length 3.")
@@ -464,9 +473,11 @@ class Rotation:
             try:
                 out_lead = np.broadcast_shapes(qs, vs)
             except ValueError:
-                raise ValueError(
-                    f"Cannot broadcast {qs} rotations to {vs} vectors."
-                ) from None
+                if len(qs) < 2 and len(vs) < 2:
+                    msg = f"Cannot broadcast {qs[0]} rotations to {vs[0]} vectors."
+                else:
+                    msg = f"Cannot broadcast {qs} rotations to {v.shape} vectors."
+                raise ValueError(msg) from None
             qa = np.broadcast_to(self._quat, out_lead + (4,))
             va = np.broadcast_to(v, out_lead + (3,))
         qa = qa if qa.shape[:-1] in ((1,), out_lead) and qa.flags.c_contiguous else _c(qa)
@@ -539,6 +550,11 @@ class Rotation:
             atol = np.deg2rad(atol)
         s1, s2 = self._quat.shape, other._quat.shape
         if not _broadcastable(s1, s2):
+            if len(s1) < 3 and len(s2) < 3:
+                raise ValueError(
+                    f"Expected broadcastable shapes in both rotations, got {s1[0]} "
+                    f"rotations in first and {s2[0]} rotations in second object."
+                )
             raise ValueError(
                 f"Expected broadcastable shapes in both rotations, got {s1[:-1]} "
                 f"rotations in first and {s2[:-1]} rotations in second object."
@@ -577,6 +593,14 @@ class Rotation:
             w = np.ones(quat.shape[:-1])
         else:
             w = _f64(weights)
+            if quat.ndim < 3:
+                if w.ndim != 1:
+                    raise ValueError(f"Expected `weights` to be 1 dimensional, got {w.shape}.")
+                if w.shape[0] != quat.shape[0]:
+                    raise ValueError(
+                        "Expected `weights` to have number of values equal to number of "
+                        f"rotations, got {w.shape[0]} values and {quat.shape[0]} rotations."
+                    )
             if np.any(w < 0):
                 raise ValueError("`weights` must be non-negative.")
             if not _broadcastable(quat.shape[:-1], w.shape):
