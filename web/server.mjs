@@ -77,20 +77,28 @@ export function startServer({ port = 8080, host = '127.0.0.1', root = HERE } = {
 }
 
 function parseArgs(argv) {
-  const opts = { port: Number(process.env.PORT ?? 8080), host: '127.0.0.1' };
+  let port = process.env.PORT ?? '8080';
+  const opts = { host: '127.0.0.1' };
   for (let i = 0; i < argv.length; i++) {
-    if (argv[i] === '--port') opts.port = Number(argv[++i]);
+    if (argv[i] === '--port') port = argv[++i];
     else if (argv[i] === '--host') opts.host = argv[++i];
     else throw new Error(`unknown argument ${argv[i]} (expected --port N or --host ADDR)`);
   }
-  if (!Number.isInteger(opts.port) || opts.port < 0 || opts.port > 65535) {
-    throw new Error(`--port must be an integer in 0..65535, got ${opts.port}`);
+  opts.port = /^\d+$/.test(String(port)) ? Number(port) : NaN;
+  if (!Number.isInteger(opts.port) || opts.port > 65535) {
+    throw new Error(`--port must be an integer in 0..65535, got ${JSON.stringify(port)}`);
   }
   return opts;
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  const opts = parseArgs(process.argv.slice(2));
-  const { url } = await startServer(opts);
-  console.log(`putar demo: serving ${HERE} at ${url}  (Ctrl-C to stop)`);
+  try {
+    const opts = parseArgs(process.argv.slice(2));
+    const { url } = await startServer(opts);
+    console.log(`putar demo: serving ${HERE} at ${url}  (Ctrl-C to stop)`);
+  } catch (err) {
+    const hint = err.code === 'EADDRINUSE' ? ' (port in use: try `make demo WEB_PORT=8081`)' : '';
+    console.error(`putar demo: ${err.message}${hint}`);
+    process.exit(1);
+  }
 }

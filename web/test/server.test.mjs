@@ -66,3 +66,20 @@ test('resolveRequest maps paths into the root and refuses escapes', () => {
   assert.equal(resolveRequest(WEB, '/a/../../etc/passwd'), null);
   assert.equal(resolveRequest(WEB, '/x\0y'), null);
 });
+
+test('bad command lines and a busy port give one clear line and exit 1', async () => {
+  const { spawnSync } = await import('node:child_process');
+  const script = resolve(WEB, 'server.mjs');
+  const busy = new URL(url).port;
+  for (const [args, needle] of [
+    [['--port', 'x'], '--port must be an integer in 0..65535, got "x"'],
+    [['--port', '70000'], 'got "70000"'],
+    [['--bogus'], 'unknown argument --bogus'],
+    [['--port', busy], 'port in use'],
+  ]) {
+    const r = spawnSync(process.execPath, [script, ...args], { encoding: 'utf8', timeout: 10000 });
+    assert.equal(r.status, 1, `${args.join(' ')}: exit ${r.status}`);
+    assert.ok(r.stderr.includes(needle), `${args.join(' ')}: ${r.stderr}`);
+    assert.equal(r.stderr.trim().split('\n').length, 1, r.stderr);
+  }
+});
