@@ -327,7 +327,7 @@ mod tests {
         let truth = DQuat::from_rotation_x(0.4) * DQuat::from_rotation_z(2.0);
         let b = [DVec3::new(1.0, 2.0, 2.0), DVec3::Y, DVec3::Z];
         let mut a = b.map(|v| truth * v);
-        a[1] = a[1] + DVec3::new(0.01, 0.0, 0.0);
+        a[1] += DVec3::new(0.01, 0.0, 0.0);
         let fit = align_vectors(&a, &b, Some(&[f64::INFINITY, 1.0, 1.0])).unwrap();
         assert!((fit.rotation * b[0]).abs_diff_eq(a[0], 1e-12));
         assert!(fit.rotation.rotation_eq(truth, 1e-2));

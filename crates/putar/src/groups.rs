@@ -123,7 +123,7 @@ impl RotationGroup {
                 let base = [0.5, 0.5 / phi, phi / 2.0, 0.0];
                 // Even permutations of (a, b, c, 0) in x, y, z, w order, all signs of the
                 // non-zero entries, one of each ±q pair (first non-zero entry positive).
-                for p in permutations4().into_iter().filter(|p| is_even(p)) {
+                for p in permutations4().into_iter().filter(is_even) {
                     for signs in 0..8u32 {
                         let mut q = [0.0; 4];
                         let mut bit = 0;
