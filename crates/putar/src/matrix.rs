@@ -50,8 +50,8 @@ impl<T: Real> Quaternion<T> {
     ///
     /// Shepperd's method: branch on the largest of the trace and the three diagonal entries, so
     /// the square root is always taken of a number ≥ 1 and 180° rotations (trace −1) are exact.
-    /// The paper's code computes w in the non-trace branches as (m[i][k] − m[k][i]) s; the
-    /// right term is (m[j][k] − m[k][j]) s (erratum 4).
+    /// The paper's code computes w in the non-trace branches as `(m[i][k] − m[k][i]) * s`; the
+    /// right term is `(m[j][k] − m[k][j]) * s` (erratum 4).
     ///
     /// Precondition: `m` is a rotation matrix (orthonormal, det +1). For unchecked input use
     /// [`Quaternion::try_from_mat3`] or [`Quaternion::from_mat3_nearest`].
