@@ -32,7 +32,10 @@ fn lead_shape(a: &Arr<'_>) -> Vec<usize> {
 }
 
 fn new_out<'py>(py: Python<'py>, shape: &[usize]) -> Out<'py> {
-    PyArrayDyn::<f64>::zeros(py, IxDyn(shape), false)
+    // SAFETY: every kernel writes each element of its output before Python sees it, and any
+    // bit pattern is a valid f64, so skipping numpy's zero fill (a full extra pass over
+    // memory for large batches) cannot expose uninitialised values.
+    unsafe { PyArrayDyn::<f64>::new(py, IxDyn(shape), false) }
 }
 
 fn threads_for(n: usize) -> usize {
@@ -716,10 +719,115 @@ fn reduce<'py>(
     Ok((out, li, ri))
 }
 
+// ---------------------------------------------------------------------------------------
+// Single-rotation fast paths: skip numpy's borrow tracking and Python-level shape logic when
+// the input is one rotation / one vector. They return None when the input is anything else,
+// and the Python layer then takes the general path.
+
+/// Reads exactly N floats from a 1-d float64 contiguous ndarray or a list/tuple of numbers.
+fn small_floats<const N: usize>(obj: &Bound<'_, PyAny>) -> Option<[f64; N]> {
+    if let Ok(a) = obj.downcast::<numpy::PyArray1<f64>>() {
+        if a.len() != N || !a.is_contiguous() {
+            return None;
+        }
+        // SAFETY: a contiguous f64 array of length N; read-only access while holding the GIL,
+        // copied out immediately.
+        let s = unsafe { a.as_slice() }.ok()?;
+        let mut out = [0.0; N];
+        out.copy_from_slice(s);
+        return Some(out);
+    }
+    if obj.is_instance_of::<pyo3::types::PyList>() || obj.is_instance_of::<pyo3::types::PyTuple>() {
+        let seq = obj.downcast::<pyo3::types::PySequence>().ok()?;
+        if seq.len().ok()? != N {
+            return None;
+        }
+        let mut out = [0.0; N];
+        for (k, o) in out.iter_mut().enumerate() {
+            let item = seq.get_item(k).ok()?;
+            if !(item.is_exact_instance_of::<pyo3::types::PyFloat>()
+                || item.is_exact_instance_of::<pyo3::types::PyInt>())
+            {
+                return None;
+            }
+            *o = item.extract::<f64>().ok()?;
+        }
+        return Some(out);
+    }
+    None
+}
+
+fn single_quat(obj: &Bound<'_, PyAny>) -> Option<DQuat> {
+    let py = obj.py();
+    if !obj.getattr(pyo3::intern!(py, "_single")).ok()?.is_truthy().ok()? {
+        return None;
+    }
+    let q = obj.getattr(pyo3::intern!(py, "_quat")).ok()?;
+    let a = q.downcast::<numpy::PyArray2<f64>>().ok()?;
+    if a.len() != 4 || !a.is_contiguous() {
+        return None;
+    }
+    // SAFETY: contiguous f64 array of 4 elements, read while holding the GIL.
+    let s = unsafe { a.as_slice() }.ok()?;
+    Some(DQuat::from_xyzw(s[0], s[1], s[2], s[3]))
+}
+
+fn make_single<'py>(cls: &Bound<'py, PyAny>, q: DQuat) -> PyResult<Bound<'py, PyAny>> {
+    let py = cls.py();
+    // SAFETY: the 4 elements are written right below, before the array is shared.
+    let arr = unsafe { numpy::PyArray2::<f64>::new(py, [1, 4], false) };
+    unsafe { arr.as_slice_mut() }.map_err(|e| PyValueError::new_err(e.to_string()))?.copy_from_slice(&q.to_array());
+    // object.__new__(cls) without the Python-level call: cls is a plain Python class with
+    // __slots__ (checked by the caller passing `Rotation`), so the generic allocator is what
+    // object.__new__ would use.
+    let tp = cls.downcast::<pyo3::types::PyType>()?;
+    // SAFETY: tp is a valid type object; PyType_GenericAlloc returns a new reference or NULL
+    // with an exception set, which from_owned_ptr_or_err turns into a PyErr.
+    let obj = unsafe {
+        Bound::from_owned_ptr_or_err(py, pyo3::ffi::PyType_GenericAlloc(tp.as_type_ptr(), 0))?
+    };
+    obj.setattr(pyo3::intern!(py, "_quat"), arr)?;
+    obj.setattr(pyo3::intern!(py, "_single"), true)?;
+    Ok(obj)
+}
+
+/// `Rotation.from_quat` for one quaternion given as a float64 (4,) array or 4 numbers; None
+/// otherwise (or for a zero/NaN norm, which the general path reports).
+#[pyfunction]
+fn fast_from_quat<'py>(cls: &Bound<'py, PyAny>, quat: &Bound<'py, PyAny>, scalar_first: bool) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(v) = small_floats::<4>(quat) else { return Ok(None) };
+    let q = if scalar_first { DQuat::from_xyzw(v[1], v[2], v[3], v[0]) } else { DQuat::from_array(v) };
+    let n = q.length();
+    if !(n > 0.0 && n.is_finite()) {
+        return Ok(None);
+    }
+    make_single(cls, q / n).map(Some)
+}
+
+/// `Rotation.apply` for a single rotation and one vector; None otherwise.
+#[pyfunction]
+fn fast_apply<'py>(rot: &Bound<'py, PyAny>, v: &Bound<'py, PyAny>, inverse: bool) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    let Some(x) = small_floats::<3>(v) else { return Ok(None) };
+    let x = DVec3::from_array(x);
+    let r = if inverse { q.inverse_rotate(x) } else { q.rotate(x) };
+    Ok(Some(numpy::PyArray1::from_slice(rot.py(), &r.to_array()).into_any()))
+}
+
+/// `p * q` for two single rotations; None otherwise.
+#[pyfunction]
+fn fast_mul<'py>(cls: &Bound<'py, PyAny>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(a), Some(b)) = (single_quat(p), single_quat(q)) else { return Ok(None) };
+    make_single(cls, (a * b).normalize()).map(Some)
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SplineCore>()?;
+    m.add_function(wrap_pyfunction!(fast_from_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_mul, m)?)?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

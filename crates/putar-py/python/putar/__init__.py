@@ -20,6 +20,9 @@ import warnings
 import numpy as np
 
 from . import _putar
+from ._putar import fast_apply as _fast_apply
+from ._putar import fast_from_quat as _fast_from_quat
+from ._putar import fast_mul as _fast_mul
 
 __all__ = ["Rotation", "Slerp", "RotationSpline"]
 
@@ -157,6 +160,9 @@ class Rotation:
         """Initialize from quaternions (x, y, z, w; or w, x, y, z with ``scalar_first``),
         normalized. Shape ``(4,)`` gives a single rotation, ``(..., 4)`` an array of them.
         Raises ValueError for zero-norm (or NaN-norm) quaternions."""
+        r = _fast_from_quat(Rotation, quat, scalar_first)
+        if r is not None:
+            return r
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
@@ -458,6 +464,9 @@ class Rotation:
     def apply(self, vectors, inverse=False):
         """Rotate vectors ``(3,)`` or ``(..., 3)`` (broadcast against the rotation shape);
         ``inverse=True`` applies the inverse rotation."""
+        r = _fast_apply(self, vectors, inverse)
+        if r is not None:
+            return r
         v = _f64(vectors)
         single_vector = v.ndim == 1
         if v.ndim == 0 or v.shape[-1] != 3:
@@ -491,6 +500,9 @@ class Rotation:
 
     def __mul__(self, other):
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
+        r = _fast_mul(Rotation, self, other)
+        if r is not None:
+            return r
         if not isinstance(other, Rotation):
             return NotImplemented
         s1, s2 = self._quat.shape, other._quat.shape
