@@ -385,6 +385,16 @@ fn apply<'py>(
     let out = new_out(py, &out_shape);
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
+    if !inverse && nq == n && nv == n && n >= PAR_THRESHOLD {
+        // One rotation per vector, large batch: the core's SIMD batch kernel (all cores).
+        let qs = putar::batch::quats_from_flat(q).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let vs = putar::batch::vec3s_from_flat(v).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let os = putar::batch::vec3s_from_flat_mut(o).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        py.allow_threads(|| putar::batch::rotate_each(qs, vs, os))
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        drop(w);
+        return Ok(out);
+    }
     py.allow_threads(|| {
         for_each_out::<3, _>(o, |i, o| {
             let r = quat_at(q, if nq == 1 { 0 } else { i });
@@ -821,10 +831,149 @@ fn fast_mul<'py>(cls: &Bound<'py, PyAny>, p: &Bound<'py, PyAny>, q: &Bound<'py, 
     make_single(cls, (a * b).normalize()).map(Some)
 }
 
+// ---------------------------------------------------------------------------------------
+// Extras scipy does not have: swing–twist, engine frames and Euler presets.
+
+fn val_err(e: putar::Error) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// Swing–twist split of quats (n, 4) about `axis` (non-zero): (swing (n, 4), twist (n, 4))
+/// with swing * twist == q and twist a rotation about the axis.
+#[pyfunction]
+fn swing_twist<'py>(py: Python<'py>, quat: Arr<'py>, axis: [f64; 3]) -> PyResult<(Out<'py>, Out<'py>)> {
+    let q = data(&quat, 4, "quat")?;
+    let ax = DVec3::from_array(axis).try_normalize().map_err(val_err)?;
+    let swing = new_out(py, quat.shape());
+    let twist = new_out(py, quat.shape());
+    {
+        let mut ws = swing.readwrite();
+        let mut wt = twist.readwrite();
+        let os = ws.as_slice_mut()?;
+        let ot = wt.as_slice_mut()?;
+        py.allow_threads(|| {
+            for i in 0..q.len() / 4 {
+                let (a, b) = quat_at(q, i).swing_twist(ax);
+                os[4 * i..4 * i + 4].copy_from_slice(&a.to_array());
+                ot[4 * i..4 * i + 4].copy_from_slice(&b.to_array());
+            }
+        });
+    }
+    Ok((swing, twist))
+}
+
+fn frame_change(src: &str, dst: &str) -> PyResult<putar::FrameChange> {
+    let a: putar::Frame = src.parse().map_err(val_err)?;
+    let b: putar::Frame = dst.parse().map_err(val_err)?;
+    Ok(a.to(b))
+}
+
+/// Rotations (n, 4) re-expressed from engine frame `src` to `dst` (e.g. "unity", "unreal").
+#[pyfunction]
+fn frame_quats<'py>(py: Python<'py>, quat: Arr<'py>, src: &str, dst: &str) -> PyResult<Out<'py>> {
+    let c = frame_change(src, dst)?;
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, quat.shape());
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<4, _>(o, |i, o| put_quat(o, c.quat(quat_at(q, i)))));
+    drop(w);
+    Ok(out)
+}
+
+/// Vectors (n, 3) re-expressed from engine frame `src` to `dst`.
+#[pyfunction]
+fn frame_vectors<'py>(py: Python<'py>, vectors: Arr<'py>, src: &str, dst: &str) -> PyResult<Out<'py>> {
+    let c = frame_change(src, dst)?;
+    let v = data(&vectors, 3, "vectors")?;
+    let out = new_out(py, vectors.shape());
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, c.vector(vec_at(v, i)))));
+    drop(w);
+    Ok(out)
+}
+
+/// Engine Euler angles (n, 3) → quaternions. unity: (x, y, z) degrees; unreal: (roll, pitch,
+/// yaw) degrees; godot / blender / threejs: radians in `order` (default: the engine's).
+#[pyfunction]
+#[pyo3(signature = (engine, angles, order=None))]
+fn engine_euler_to_quats<'py>(py: Python<'py>, engine: &str, angles: Arr<'py>, order: Option<&str>) -> PyResult<Out<'py>> {
+    use putar::convention::{blender, godot, threejs, unity, unreal};
+    let a = data(&angles, 3, "angles")?;
+    let out = new_out(py, &with_tail(&lead_shape(&angles), &[4]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let f: Box<dyn Fn(DVec3) -> DQuat + Sync> = match engine {
+        "unity" => Box::new(|e: DVec3| unity::euler(e.x, e.y, e.z)),
+        "unreal" => Box::new(unreal::make_from_euler),
+        "godot" => {
+            let ord = order.map_or(Ok(godot::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
+            Box::new(move |e| godot::from_euler(e, ord))
+        }
+        "blender" => {
+            let ord = order.map_or(Ok(blender::DEFAULT_MODE), |o| o.parse().map_err(val_err))?;
+            Box::new(move |e| blender::from_euler(e, ord))
+        }
+        "threejs" => {
+            let ord = order.map_or(Ok(threejs::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
+            Box::new(move |e| threejs::set_from_euler(e, ord))
+        }
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "unknown engine {other:?}; expected one of 'unity', 'unreal', 'godot', 'blender', 'threejs'"
+            )))
+        }
+    };
+    py.allow_threads(|| for_each_out::<4, _>(o, |i, o| put_quat(o, f(vec_at(a, i)))));
+    drop(w);
+    Ok(out)
+}
+
+/// Quaternions (n, 4) → engine Euler angles (n, 3), the inverse of `engine_euler_to_quats`.
+#[pyfunction]
+#[pyo3(signature = (engine, quat, order=None))]
+fn quats_to_engine_euler<'py>(py: Python<'py>, engine: &str, quat: Arr<'py>, order: Option<&str>) -> PyResult<Out<'py>> {
+    use putar::convention::{blender, godot, threejs, unity, unreal};
+    let q = data(&quat, 4, "quat")?;
+    let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let f: Box<dyn Fn(DQuat) -> DVec3 + Sync> = match engine {
+        "unity" => Box::new(unity::euler_angles),
+        "unreal" => Box::new(unreal::euler),
+        "godot" => {
+            let ord = order.map_or(Ok(godot::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
+            Box::new(move |q| godot::to_euler(q, ord))
+        }
+        "blender" => {
+            let ord = order.map_or(Ok(blender::DEFAULT_MODE), |o| o.parse().map_err(val_err))?;
+            Box::new(move |q| blender::to_euler(q, ord))
+        }
+        "threejs" => {
+            let ord = order.map_or(Ok(threejs::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
+            Box::new(move |q| threejs::euler_from_quaternion(q, ord))
+        }
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "unknown engine {other:?}; expected one of 'unity', 'unreal', 'godot', 'blender', 'threejs'"
+            )))
+        }
+    };
+    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, f(quat_at(q, i)))));
+    drop(w);
+    Ok(out)
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SplineCore>()?;
+    m.add_function(wrap_pyfunction!(swing_twist, m)?)?;
+    m.add_function(wrap_pyfunction!(frame_quats, m)?)?;
+    m.add_function(wrap_pyfunction!(frame_vectors, m)?)?;
+    m.add_function(wrap_pyfunction!(engine_euler_to_quats, m)?)?;
+    m.add_function(wrap_pyfunction!(quats_to_engine_euler, m)?)?;
     m.add_function(wrap_pyfunction!(fast_from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(fast_apply, m)?)?;
     m.add_function(wrap_pyfunction!(fast_mul, m)?)?;

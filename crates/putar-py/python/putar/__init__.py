@@ -24,7 +24,16 @@ from ._putar import fast_apply as _fast_apply
 from ._putar import fast_from_quat as _fast_from_quat
 from ._putar import fast_mul as _fast_mul
 
-__all__ = ["Rotation", "Slerp", "RotationSpline"]
+__all__ = [
+    "Rotation",
+    "Slerp",
+    "RotationSpline",
+    "swing_twist",
+    "convert_frame",
+    "convert_vectors",
+    "from_engine_euler",
+    "as_engine_euler",
+]
 
 _SEQ_AXES_MSG = "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {}"
 _GIMBAL_MSG = (
@@ -814,3 +823,66 @@ class RotationSpline:
         if order == 0:
             return Rotation._raw(r[0], True) if single else Rotation._raw(r, False)
         return r[0] if single else r
+
+
+# --------------------------------------------------------------------- extras (not in scipy)
+
+_ENGINES = ("unity", "unreal", "godot", "blender", "threejs")
+
+
+def _quats_of(rotation):
+    if not isinstance(rotation, Rotation):
+        raise TypeError("`rotation` must be a `Rotation` instance.")
+    return rotation._quat.reshape(-1, 4), rotation._quat.shape, rotation._single
+
+
+def swing_twist(rotation, axis):
+    """Split rotations into ``(swing, twist)`` with ``swing * twist == rotation``: ``twist``
+    turns about ``axis`` (applied first), ``swing`` about an axis perpendicular to it. When a
+    rotation turns ``axis`` by exactly 180° the twist is the identity."""
+    q, shape, single = _quats_of(rotation)
+    ax = _f64(axis)
+    if ax.shape != (3,):
+        raise ValueError(f"Expected `axis` to have shape (3,), got {ax.shape}")
+    s, t = _putar.swing_twist(_c(q), [float(x) for x in ax])
+    return Rotation._raw(s.reshape(shape), single), Rotation._raw(t.reshape(shape), single)
+
+
+def convert_frame(rotation, src, dst):
+    """Re-express rotations given in engine frame ``src`` in frame ``dst`` (names: 'unity',
+    'unreal', 'godot', 'blender', 'gltf', 'maya', '3dsmax', 'source', 'bevy', 'threejs').
+    The result rotates ``convert_vectors(v, src, dst)`` to ``convert_vectors(r.apply(v), …)``."""
+    q, shape, single = _quats_of(rotation)
+    return Rotation._raw(_putar.frame_quats(_c(q), src, dst).reshape(shape), single)
+
+
+def convert_vectors(vectors, src, dst):
+    """Re-express vectors ``(3,)`` or ``(..., 3)`` from engine frame ``src`` in ``dst``."""
+    v = _f64(vectors)
+    if v.ndim == 0 or v.shape[-1] != 3:
+        raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+    return _putar.frame_vectors(_c(v.reshape(-1, 3)), src, dst).reshape(v.shape)
+
+
+def from_engine_euler(engine, angles, order=None):
+    """Rotations from an engine's Euler angles ``(3,)`` or ``(..., 3)``: 'unity' (x, y, z
+    degrees, ``Quaternion.Euler``), 'unreal' (roll, pitch, yaw degrees,
+    ``FQuat::MakeFromEuler``), 'godot' / 'blender' / 'threejs' (radians; ``order`` such as
+    'YXZ', default the engine's own)."""
+    if engine not in _ENGINES:
+        raise ValueError(f"`engine` must be one of {', '.join(_ENGINES)}, got {engine!r}")
+    a = _f64(angles)
+    if a.ndim == 0 or a.shape[-1] != 3:
+        raise ValueError(f"Expected `angles` to have shape (..., 3), got {a.shape}")
+    q = _putar.engine_euler_to_quats(engine, _c(a.reshape(-1, 3)), order)
+    return Rotation._raw(q.reshape(a.shape[:-1] + (4,)), a.ndim == 1)
+
+
+def as_engine_euler(rotation, engine, order=None):
+    """An engine's Euler angles of rotations (the inverse of :func:`from_engine_euler`, in the
+    engine's own ranges)."""
+    if engine not in _ENGINES:
+        raise ValueError(f"`engine` must be one of {', '.join(_ENGINES)}, got {engine!r}")
+    q, shape, single = _quats_of(rotation)
+    e = _putar.quats_to_engine_euler(engine, _c(q), order).reshape(shape[:-1] + (3,))
+    return e[0] if single else e
