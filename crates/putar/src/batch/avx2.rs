@@ -194,6 +194,51 @@ impl Lanes for F32x8 {
         }
     }
     #[inline(always)]
+    fn has_stream() -> bool {
+        true
+    }
+    #[inline(always)]
+    fn stream_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); every 128-bit half goes
+        // to a 16-byte aligned address (start asserted, offsets multiples of 4 f32). AVX per the
+        // invariant.
+        unsafe {
+            let regs = interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0);
+            for (k, x) in regs.iter().enumerate() {
+                _mm_stream_ps(p.add(4 * k), _mm256_castps256_ps128(*x));
+                _mm_stream_ps(p.add(4 * k + 12), _mm256_extractf128_ps::<1>(*x));
+            }
+        }
+    }
+    #[inline(always)]
+    fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        // SAFETY: 32 f32 in bounds (asserted), each 128-bit half 16-byte aligned. AVX per the
+        // invariant.
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm_stream_ps(p.add(4 * k), _mm256_castps256_ps128(*row));
+                _mm_stream_ps(p.add(4 * k + 16), _mm256_extractf128_ps::<1>(*row));
+            }
+        }
+    }
+    #[inline(always)]
+    fn prefetch<E>(p: *const E) {
+        // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
+        // whatever the address.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p as *const i8) }
+    }
+    #[inline(always)]
+    fn fence() {
+        avx!(_mm_sfence())
+    }
+    #[inline(always)]
     fn load_quat(q: &[Quaternion<f32>]) -> [Self; 4] {
         assert!(q.len() >= 8);
         let p = q.as_ptr() as *const f32;

@@ -126,6 +126,23 @@ pub(crate) trait Lanes:
     fn load_vec3(v: &[Vector3<Self::S>]) -> [Self; 3];
     /// Stores x, y, z registers as `N` vectors (`out.len() >= N`).
     fn store_vec3(r: [Self; 3], out: &mut [Vector3<Self::S>]);
+    /// True when the backend has streaming (non-temporal) stores for vectors and quaternions.
+    fn has_stream() -> bool {
+        false
+    }
+    /// As `store_vec3` with streaming stores; `out` starts on a 16-byte boundary.
+    fn stream_vec3(r: [Self; 3], out: &mut [Vector3<Self::S>]) {
+        Self::store_vec3(r, out)
+    }
+    /// As `store_quat` with streaming stores; `out` starts on a 16-byte boundary.
+    fn stream_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::store_quat(r, out)
+    }
+    /// Orders streaming stores before later stores (`sfence`).
+    fn fence() {}
+    /// Hints that the cache line at `p` will be read soon (never faults; any address is fine).
+    #[inline(always)]
+    fn prefetch<E>(_p: *const E) {}
     /// `N` quaternions as x, y, z, w registers.
     fn load_quat(q: &[Quaternion<Self::S>]) -> [Self; 4];
     /// Stores x, y, z, w registers as `N` quaternions.
@@ -212,6 +229,42 @@ pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
     L::select(big, a_big, a_small)
 }
 
+/// Outputs of at least this many bytes are written with streaming stores (they bypass the
+/// caches, so the output is not read first): far beyond the last-level cache of today's CPUs.
+pub(crate) const STREAM_MIN_BYTES: usize = 16 << 20;
+
+/// How far ahead (in elements) the streaming loops prefetch their inputs.
+const PREFETCH_ELEMS: usize = 64;
+
+/// For a large output: how many leading elements to write with the scalar path so that the
+/// rest starts on a 16-byte boundary (`None`: use ordinary stores).
+#[inline(always)]
+fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
+    let size = core::mem::size_of::<E>();
+    if !L::has_stream() || out.len().saturating_mul(size) < STREAM_MIN_BYTES {
+        return None;
+    }
+    let addr = out.as_ptr() as usize;
+    (0..4).find(|k| (addr + k * size) % 16 == 0)
+}
+
+/// Runs a kernel over `(inputs, out)`, splitting off an unaligned head for streaming stores
+/// when the output is large. `$body::<STREAM>(inputs.., out)` is the kernel proper.
+macro_rules! with_stream {
+    ($L:ty, $body:ident, ($($inp:ident),*), $out:ident, $scalar:expr) => {{
+        match stream_head::<$L, _>($out) {
+            Some(h) => {
+                let (head, tail) = $out.split_at_mut(h);
+                $(let $inp = $inp.split_at(h.min($inp.len()));)*
+                $scalar($($inp.0,)* head);
+                $body::<$L, true>($($inp.1,)* tail);
+                <$L>::fence();
+            }
+            None => $body::<$L, false>($($inp,)* $out),
+        }
+    }};
+}
+
 #[inline(always)]
 fn rotate_lanes<L: Lanes>(q: [L; 4], v: [L; 3]) -> [L; 3] {
     let [qx, qy, qz, qw] = q;
@@ -234,13 +287,39 @@ fn splat_quat<L: Lanes>(q: Quaternion<L::S>) -> [L; 4] {
 
 #[inline(always)]
 pub(crate) fn rotate_into<L: Lanes>(q: Quaternion<L::S>, v: &[Vector3<L::S>], out: &mut [Vector3<L::S>]) {
-    let qs = splat_quat::<L>(q);
-    let mut ci = v.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for (i, o) in (&mut ci).zip(&mut co) {
-        L::store_vec3(rotate_lanes(qs, L::load_vec3(i)), o);
+    #[inline(always)]
+    fn body<L: Lanes, const STREAM: bool>(
+        q: Quaternion<L::S>,
+        v: &[Vector3<L::S>],
+        out: &mut [Vector3<L::S>],
+    ) {
+        let qs = splat_quat::<L>(q);
+        let mut ci = v.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for (i, o) in (&mut ci).zip(&mut co) {
+            if STREAM {
+                L::prefetch(i.as_ptr().wrapping_add(PREFETCH_ELEMS));
+            }
+            let r = rotate_lanes(qs, L::load_vec3(i));
+            if STREAM {
+                L::stream_vec3(r, o)
+            } else {
+                L::store_vec3(r, o)
+            }
+        }
+        scalar::rotate_into(q, ci.remainder(), co.into_remainder());
     }
-    scalar::rotate_into(q, ci.remainder(), co.into_remainder());
+    let body_q = |v: &[Vector3<L::S>], o: &mut [Vector3<L::S>]| scalar::rotate_into(q, v, o);
+    match stream_head::<L, _>(out) {
+        Some(h) => {
+            let (head, tail) = out.split_at_mut(h);
+            let (v0, v1) = v.split_at(h.min(v.len()));
+            body_q(v0, head);
+            body::<L, true>(q, v1, tail);
+            L::fence();
+        }
+        None => body::<L, false>(q, v, out),
+    }
 }
 
 #[inline(always)]
@@ -256,13 +335,30 @@ pub(crate) fn rotate_in_place<L: Lanes>(q: Quaternion<L::S>, v: &mut [Vector3<L:
 
 #[inline(always)]
 pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>], out: &mut [Vector3<L::S>]) {
-    let mut cq = q.chunks_exact(L::N);
-    let mut cv = v.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for ((a, b), o) in (&mut cq).zip(&mut cv).zip(&mut co) {
-        L::store_vec3(rotate_lanes(L::load_quat(a), L::load_vec3(b)), o);
+    #[inline(always)]
+    fn body<L: Lanes, const STREAM: bool>(
+        q: &[Quaternion<L::S>],
+        v: &[Vector3<L::S>],
+        out: &mut [Vector3<L::S>],
+    ) {
+        let mut cq = q.chunks_exact(L::N);
+        let mut cv = v.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for ((a, b), o) in (&mut cq).zip(&mut cv).zip(&mut co) {
+            if STREAM {
+                L::prefetch(a.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                L::prefetch(b.as_ptr().wrapping_add(PREFETCH_ELEMS));
+            }
+            let r = rotate_lanes(L::load_quat(a), L::load_vec3(b));
+            if STREAM {
+                L::stream_vec3(r, o)
+            } else {
+                L::store_vec3(r, o)
+            }
+        }
+        scalar::rotate_each(cq.remainder(), cv.remainder(), co.into_remainder());
     }
-    scalar::rotate_each(cq.remainder(), cv.remainder(), co.into_remainder());
+    with_stream!(L, body, (q, v), out, scalar::rotate_each)
 }
 
 #[inline(always)]
@@ -357,17 +453,43 @@ macro_rules! pairs_kernel {
             t: L::S,
             out: &mut [Quaternion<L::S>],
         ) {
-            let tv = L::splat(t);
-            let mut ca = a.chunks_exact(L::N);
-            let mut cb = b.chunks_exact(L::N);
-            let mut co = out.chunks_exact_mut(L::N);
-            for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-                match $lanes(L::load_quat(x), L::load_quat(y), tv) {
-                    Some(r) => L::store_quat(r, o),
-                    None => scalar::$scalar(x, y, t, o),
+            #[inline(always)]
+            fn body<L: Lanes, const STREAM: bool>(
+                t: L::S,
+                a: &[Quaternion<L::S>],
+                b: &[Quaternion<L::S>],
+                out: &mut [Quaternion<L::S>],
+            ) {
+                let tv = L::splat(t);
+                let mut ca = a.chunks_exact(L::N);
+                let mut cb = b.chunks_exact(L::N);
+                let mut co = out.chunks_exact_mut(L::N);
+                for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+                    match $lanes(L::load_quat(x), L::load_quat(y), tv) {
+                        Some(r) if STREAM => L::stream_quat(r, o),
+                        Some(r) => L::store_quat(r, o),
+                        None => scalar::$scalar(x, y, t, o),
+                    }
                 }
+                scalar::$scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
             }
-            scalar::$scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
+            let body_t = |a: &[Quaternion<L::S>], b: &[Quaternion<L::S>], o: &mut [Quaternion<L::S>]| {
+                body::<L, true>(t, a, b, o)
+            };
+            let body_f = |a: &[Quaternion<L::S>], b: &[Quaternion<L::S>], o: &mut [Quaternion<L::S>]| {
+                body::<L, false>(t, a, b, o)
+            };
+            match stream_head::<L, _>(out) {
+                Some(h) => {
+                    let (head, tail) = out.split_at_mut(h);
+                    let (a0, a1) = a.split_at(h.min(a.len()));
+                    let (b0, b1) = b.split_at(h.min(b.len()));
+                    scalar::$scalar(a0, b0, t, head);
+                    body_t(a1, b1, tail);
+                    L::fence();
+                }
+                None => body_f(a, b, out),
+            }
         }
 
         #[inline(always)]

@@ -809,3 +809,60 @@ pub fn euler_to_quats<T: BatchReal>(
 ) -> Result<(), Error> {
     Batch::best().euler_to_quats(seq, angles, out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Quat, Vec3};
+    use alloc::vec;
+    use alloc::vec::Vec;
+
+    /// Outputs over 16 MB take the streaming-store path (after a scalar head that aligns the
+    /// output). The kernel tables are called directly, so the `rayon` split (which would cut the
+    /// output into small pieces) does not hide the path. Starts 1 and 2 elements into the
+    /// buffers make the head non-empty.
+    #[test]
+    fn large_outputs_with_streaming_stores_match_scalar() {
+        let n = lanes::STREAM_MIN_BYTES / core::mem::size_of::<Vec3>() + 9;
+        let mut s = 0x1234_5678_u64;
+        let mut next = move || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+        };
+        let q: Vec<Quat> =
+            (0..n + 2).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+        let r: Vec<Quat> =
+            (0..n + 2).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+        let v: Vec<Vec3> = (0..n + 2).map(|_| Vec3::new(next(), next(), next()) * 10.0).collect();
+        let close_v = |a: &[Vec3], b: &[Vec3]| a.iter().zip(b).all(|(x, y)| x.abs_diff_eq(*y, 2e-5));
+        let close_q = |a: &[Quat], b: &[Quat], e: f32| a.iter().zip(b).all(|(x, y)| x.abs_diff_eq(*y, e));
+        let reference = f32::kernels(Backend::Scalar);
+        for b in Backend::ALL.into_iter().filter(|b| b.is_available() && *b != Backend::Scalar) {
+            let k = f32::kernels(b);
+            for off in [1usize, 2] {
+                let (qs, rs, vs) = (&q[off..n + off], &r[off..n + off], &v[off..n + off]);
+                let mut want = vec![Vec3::ZERO; n];
+                let mut got = vec![Vec3::ZERO; n + off];
+                (reference.rotate_into)(q[0], vs, &mut want);
+                (k.rotate_into)(q[0], vs, &mut got[off..]);
+                assert!(close_v(&want, &got[off..]), "{} rotate_into off={off}", b.name());
+                (reference.rotate_each)(qs, vs, &mut want);
+                (k.rotate_each)(qs, vs, &mut got[off..]);
+                assert!(close_v(&want, &got[off..]), "{} rotate_each off={off}", b.name());
+                let mut wq = vec![Quat::ZERO; n];
+                let mut gq = vec![Quat::ZERO; n + off];
+                (reference.mul_pairs)(qs, rs, &mut wq);
+                (k.mul_pairs)(qs, rs, &mut gq[off..]);
+                assert!(close_q(&wq, &gq[off..], 2e-6), "{} mul_pairs off={off}", b.name());
+                (reference.slerp_pairs)(qs, rs, 0.3, &mut wq);
+                (k.slerp_pairs)(qs, rs, 0.3, &mut gq[off..]);
+                assert!(close_q(&wq, &gq[off..], 4e-6), "{} slerp_pairs off={off}", b.name());
+                (reference.nlerp_pairs)(qs, rs, 0.7, &mut wq);
+                (k.nlerp_pairs)(qs, rs, 0.7, &mut gq[off..]);
+                assert!(close_q(&wq, &gq[off..], 2e-6), "{} nlerp_pairs off={off}", b.name());
+                // The element before the start is untouched.
+                assert_eq!(gq[off - 1], Quat::ZERO);
+            }
+        }
+    }
+}

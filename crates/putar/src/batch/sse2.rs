@@ -176,6 +176,47 @@ impl Lanes for F32x4 {
         }
     }
     #[inline(always)]
+    fn has_stream() -> bool {
+        true
+    }
+    #[inline(always)]
+    fn stream_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let [a, b, c] = sse!(interleave3_body!(_mm_shuffle_ps, r[0].0, r[1].0, r[2].0));
+        // SAFETY: 12 f32 in bounds of the exclusive slice (asserted), 16-byte aligned (asserted;
+        // 4 vectors are 48 bytes, so every store is aligned).
+        unsafe {
+            _mm_stream_ps(p, a);
+            _mm_stream_ps(p.add(4), b);
+            _mm_stream_ps(p.add(8), c);
+        }
+    }
+    #[inline(always)]
+    fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        // SAFETY: 16 f32 in bounds of the exclusive slice (asserted), 16-byte aligned (asserted).
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm_stream_ps(p.add(4 * k), *row);
+            }
+        }
+    }
+    #[inline(always)]
+    fn prefetch<E>(p: *const E) {
+        // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
+        // whatever the address.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p as *const i8) }
+    }
+    #[inline(always)]
+    fn fence() {
+        sse!(_mm_sfence())
+    }
+    #[inline(always)]
     fn load_quat(q: &[Quaternion<f32>]) -> [Self; 4] {
         assert!(q.len() >= 4);
         let p = q.as_ptr() as *const f32;
