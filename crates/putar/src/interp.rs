@@ -1,7 +1,9 @@
 //! Interpolation between rotations: the paper's slerp (section III) with its equivalent forms,
-//! plus nlerp and the long-way slerp.
+//! nlerp, the long-way slerp, a fast trigonometry-free slerp, Shoemake's squad, C¹
+//! interpolation through keys ([`catmull_rom`]), the C² cumulative B-spline of Kim, Kim & Shin
+//! ([`cubic_bspline`]) and glTF's cubic Hermite ([`Quaternion::hermite`]).
 
-use crate::{Quaternion, Real};
+use crate::{Quaternion, Real, Vector3};
 
 impl<T: Real> Quaternion<T> {
     /// Normalized linear interpolation along the shortest path (flips `end` when the dot
@@ -79,4 +81,205 @@ impl<T: Real> Quaternion<T> {
         let wb = (t * theta).sin() / s;
         self * wa + end * wb
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Squad, Catmull-Rom through keys, cumulative B-spline, glTF Hermite.
+// ---------------------------------------------------------------------------------------------
+
+/// Rotation vector (axis × angle) of the shortest rotation `a⁻¹ b`, i.e. 2 ln(a⁻¹ b) for the
+/// representative with w ≥ 0. Accurate for tiny angles (atan2-based).
+#[inline]
+fn rel_log2<T: Real>(a: Quaternion<T>, b: Quaternion<T>) -> Vector3<T> {
+    (a.conjugate() * b).to_rotation_vector()
+}
+
+/// exp of half a rotation vector: the rotation by `rv`.
+#[inline]
+fn exp_rv<T: Real>(rv: Vector3<T>) -> Quaternion<T> {
+    Quaternion::from_rotation_vector(rv)
+}
+
+#[inline]
+fn align<T: Real>(reference: Quaternion<T>, q: Quaternion<T>) -> Quaternion<T> {
+    if reference.dot(q) < T::ZERO {
+        -q
+    } else {
+        q
+    }
+}
+
+impl<T: Real> Quaternion<T> {
+    /// Shoemake's squad control point ("inner quadrangle point") for key `cur` between its
+    /// neighbours: s = cur · exp(−(ln(cur⁻¹ next) + ln(cur⁻¹ prev)) / 4). Neighbours are put on
+    /// the hemisphere of `cur` first, so ±q inputs give the same tangent. With `prev == cur`
+    /// (first key) or `next == cur` (last key) it is the usual end condition.
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// // Keys evenly spaced about one axis: no curvature, the tangent is the key itself.
+    /// let s = DQuat::squad_tangent(DQuat::from_rotation_z(0.1), DQuat::from_rotation_z(0.3), DQuat::from_rotation_z(0.5));
+    /// assert!(s.abs_diff_eq(DQuat::from_rotation_z(0.3), 1e-15));
+    /// ```
+    pub fn squad_tangent(prev: Self, cur: Self, next: Self) -> Self {
+        let prev = align(cur, prev);
+        let next = align(cur, next);
+        let quarter = T::HALF * T::HALF;
+        let v = (rel_log2(cur, next) + rel_log2(cur, prev)) * (-quarter);
+        (cur * exp_rv(v)).normalize()
+    }
+
+    /// Shoemake's spherical quadrangle interpolation between keys `q0` and `q1` with their
+    /// [`Quaternion::squad_tangent`] control points `s0`, `s1`:
+    /// squad = slerp(slerp(q0, q1, h), slerp(s0, s1, h), 2h(1 − h)), h in [0, 1]. It passes
+    /// through `q0` at h = 0 and `q1` at h = 1. The slerps here follow the arcs as given (no
+    /// hemisphere flips), so pass `q1` on the hemisphere of `q0`; [`catmull_rom`] does all of
+    /// this for a key sequence. Precondition: unit inputs.
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// let (a, b) = (DQuat::from_rotation_x(0.2), DQuat::from_rotation_y(0.9));
+    /// let (sa, sb) = (DQuat::squad_tangent(a, a, b), DQuat::squad_tangent(a, b, b));
+    /// assert!(DQuat::squad(a, sa, sb, b, 0.0).abs_diff_eq(a, 1e-15));
+    /// assert!(DQuat::squad(a, sa, sb, b, 1.0).abs_diff_eq(b, 1e-15));
+    /// ```
+    pub fn squad(q0: Self, s0: Self, s1: Self, q1: Self, h: T) -> Self {
+        let outer = q0.slerp_arc(q1, h);
+        let inner = s0.slerp_arc(s1, h);
+        outer.slerp_arc(inner, T::TWO * h * (T::ONE - h))
+    }
+
+    /// Slerp along the arc as given (no flip), via the accurate relative logarithm.
+    #[inline]
+    fn slerp_arc(self, end: Self, t: T) -> Self {
+        if t == T::ZERO {
+            return self;
+        }
+        let d = self.conjugate() * end;
+        // ln of d on its own hemisphere (no shortest-path flip): angle in [0, 2π).
+        let v = d.xyz();
+        let n = v.length_scaled();
+        if n == T::ZERO {
+            return self;
+        }
+        let half = n.atan2(d.w);
+        let (s, c) = (half * t).sin_cos();
+        (self * Quaternion::from_scalar_vector(c, v * (s / n))).normalize()
+    }
+
+    /// Hermite interpolation as glTF 2.0's CUBICSPLINE defines it, then normalized:
+    /// p(s) = (2s³ − 3s² + 1) v0 + Δ (s³ − 2s² + s) b0 + (−2s³ + 3s²) v1 + Δ (s³ − s²) a1,
+    /// where `out0` = b0 is the out-tangent of the first key, `in1` = a1 the in-tangent of the
+    /// second, `dt` = Δ the time between the keys and s in [0, 1]. Componentwise on the four
+    /// numbers, as the specification says (no hemisphere flip).
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// let (v0, v1) = (DQuat::IDENTITY, DQuat::from_rotation_z(0.5));
+    /// let zero = DQuat::ZERO;
+    /// assert!(DQuat::hermite(v0, zero, v1, zero, 0.0, 2.0).abs_diff_eq(v0, 1e-15));
+    /// assert!(DQuat::hermite(v0, zero, v1, zero, 1.0, 2.0).abs_diff_eq(v1, 1e-15));
+    /// ```
+    pub fn hermite(v0: Self, out0: Self, v1: Self, in1: Self, s: T, dt: T) -> Self {
+        let s2 = s * s;
+        let s3 = s2 * s;
+        let two = T::TWO;
+        let three = T::from_f64(3.0);
+        let h00 = two * s3 - three * s2 + T::ONE;
+        let h10 = (s3 - two * s2 + s) * dt;
+        let h01 = three * s2 - two * s3;
+        let h11 = (s3 - s2) * dt;
+        (v0 * h00 + out0 * h10 + v1 * h01 + in1 * h11).normalize()
+    }
+}
+
+/// C¹ interpolation through a sequence of keys at uniform spacing, built on squad (Shoemake):
+/// key `i` is reached at `u = i`, segment `i` (for `u` in [i, i + 1]) is
+/// [`Quaternion::squad`] between keys i and i + 1 with [`Quaternion::squad_tangent`] control
+/// points from their neighbours (the end keys use themselves as the missing neighbour).
+/// The angular velocity is continuous across keys (Catmull-Rom-like: at key i it is the average
+/// of the log-differences to both neighbours). Keys may come with any signs: each is put on
+/// the hemisphere of its predecessor. `u` is clamped to [0, n − 1]; an empty slice gives NaN.
+///
+/// ```
+/// use putar::{catmull_rom, DQuat};
+/// let keys = [DQuat::IDENTITY, DQuat::from_rotation_x(0.5), -DQuat::from_rotation_y(0.8)];
+/// assert!(catmull_rom(&keys, 1.0).rotation_eq(keys[1], 1e-14));
+/// assert!(catmull_rom(&keys, 2.0).rotation_eq(keys[2], 1e-14));
+/// let mid = catmull_rom(&keys, 1.5);
+/// assert!(mid.is_normalized());
+/// ```
+pub fn catmull_rom<T: Real>(keys: &[Quaternion<T>], u: T) -> Quaternion<T> {
+    let n = keys.len();
+    if n == 0 || u.is_nan() {
+        return Quaternion::NAN;
+    }
+    if n == 1 {
+        return keys[0];
+    }
+    let (i, h) = segment(n - 1, u);
+    let k1 = keys[i];
+    let k2 = align(k1, keys[i + 1]);
+    let k0 = if i == 0 { k1 } else { align(k1, keys[i - 1]) };
+    let k3 = if i + 2 >= n { k2 } else { align(k2, keys[i + 2]) };
+    let s1 = Quaternion::squad_tangent(k0, k1, k2);
+    let s2 = Quaternion::squad_tangent(k1, k2, k3);
+    Quaternion::squad(k1, s1, s2, k2, h)
+}
+
+/// Segment index and local parameter for `u` clamped to [0, segments].
+#[inline]
+fn segment<T: Real>(segments: usize, u: T) -> (usize, T) {
+    let max = T::from_f64(segments as f64);
+    let u = u.clamp(T::ZERO, max);
+    let f = u.floor();
+    let mut i = f.to_f64() as usize;
+    if i >= segments {
+        i = segments - 1;
+    }
+    (i, u - T::from_f64(i as f64))
+}
+
+/// The C² cumulative cubic B-spline on rotations of Kim, Kim & Shin (SIGGRAPH 1995), uniform
+/// knots. For control rotations c₀ … c_{n−1}, segment i (u in [i, i + 1], i = 0 … n − 4) is
+/// q(t) = c_i · exp(B̃₁(t) ω_{i+1}) · exp(B̃₂(t) ω_{i+2}) · exp(B̃₃(t) ω_{i+3}) with
+/// ω_k = log(c_{k−1}⁻¹ c_k) (shortest) and the cumulative basis
+/// B̃₁ = (5 + 3t − 3t² + t³)/6, B̃₂ = (1 + 3t + 3t² − 2t³)/6, B̃₃ = t³/6.
+/// Like every cubic B-spline it approximates its control points rather than passing through
+/// them, and its angular velocity *and* angular acceleration are continuous.
+///
+/// `u` is clamped to [0, n − 3]. With fewer than four controls the last one is repeated
+/// (so one control gives that constant rotation); an empty slice gives NaN.
+///
+/// ```
+/// use putar::{cubic_bspline, DQuat};
+/// // Controls evenly spaced about one axis: the curve runs along that axis at constant speed.
+/// let c: Vec<DQuat> = (0..6).map(|i| DQuat::from_rotation_y(0.2 * i as f64)).collect();
+/// assert!(cubic_bspline(&c, 0.0).abs_diff_eq(DQuat::from_rotation_y(0.2), 1e-14));
+/// assert!(cubic_bspline(&c, 1.5).abs_diff_eq(DQuat::from_rotation_y(0.5), 1e-14));
+/// ```
+pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T> {
+    let n = controls.len();
+    if n == 0 || u.is_nan() {
+        return Quaternion::NAN;
+    }
+    let segments = if n > 3 { n - 3 } else { 1 };
+    let (i, t) = segment(segments, u);
+    let c = |k: usize| controls[(i + k).min(n - 1)];
+    let six = T::from_f64(6.0);
+    let three = T::from_f64(3.0);
+    let t2 = t * t;
+    let t3 = t2 * t;
+    let b1 = (T::from_f64(5.0) + three * t - three * t2 + t3) / six;
+    let b2 = (T::ONE + three * t + three * t2 - T::TWO * t3) / six;
+    let b3 = t3 / six;
+    let c0 = c(0);
+    let mut q = c0;
+    let mut prev = c0;
+    for (k, b) in [(1usize, b1), (2, b2), (3, b3)] {
+        let ck = align(prev, c(k));
+        q *= exp_rv(rel_log2(prev, ck) * b);
+        prev = ck;
+    }
+    q.normalize()
 }

@@ -62,6 +62,7 @@ pub use error::Error;
 pub use euler::{Axis, EulerSeq};
 pub use fit::{align_vectors, markley_mean, Alignment};
 pub use groups::RotationGroup;
+pub use interp::{catmull_rom, cubic_bspline};
 pub use mat3::{Matrix3, Matrix4};
 pub use quat::Quaternion;
 pub use real::Real;
