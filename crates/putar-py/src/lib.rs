@@ -6,6 +6,9 @@
 //! `putar` for the math. Shapes, broadcasting rules and scipy's error messages live in the Python
 //! layer (`python/putar/__init__.py`); this file only checks what it needs to stay memory-safe.
 
+// `!(a > b)` routes NaN to the error branch on purpose, as in the core crate.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use numpy::ndarray::IxDyn;
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use putar::{DMat3, DQuat, DVec3, EulerSeq};
@@ -107,7 +110,12 @@ fn with_tail(lead: &[usize], tail: &[usize]) -> Vec<usize> {
 /// Raises ValueError("Found zero norm quaternions in `quat`.") for zero or NaN norms.
 #[pyfunction]
 #[pyo3(signature = (quat, scalar_first=false, normalize=true))]
-fn from_quat<'py>(py: Python<'py>, quat: Arr<'py>, scalar_first: bool, normalize: bool) -> PyResult<Out<'py>> {
+fn from_quat<'py>(
+    py: Python<'py>,
+    quat: Arr<'py>,
+    scalar_first: bool,
+    normalize: bool,
+) -> PyResult<Out<'py>> {
     let q = data(&quat, 4, "quat")?;
     let out = new_out(py, quat.shape());
     let mut w = out.readwrite();
@@ -122,7 +130,7 @@ fn from_quat<'py>(py: Python<'py>, quat: Arr<'py>, scalar_first: bool, normalize
             if normalize {
                 let n = v.length();
                 if n > 0.0 && n.is_finite() {
-                    v = v / n;
+                    v /= n;
                 } else {
                     // Squares under- or overflowed (|q| near 1e±160): the core's rescaling
                     // normalize is exact there; zero and NaN norms are errors, as in scipy.
@@ -268,7 +276,9 @@ fn as_rotvec<'py>(py: Python<'py>, quat: Arr<'py>, scale: f64) -> PyResult<Out<'
     let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
-    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, quat_at(q, i).to_rotation_vector() * scale)));
+    py.allow_threads(|| {
+        for_each_out::<3, _>(o, |i, o| put_vec(o, quat_at(q, i).to_rotation_vector() * scale))
+    });
     drop(w);
     Ok(out)
 }
@@ -432,7 +442,12 @@ fn magnitude<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
 
 /// Angles of p⁻¹ q... for approx_equal: the angle between each pair (broadcast 1 or n).
 #[pyfunction]
-fn angle_between<'py>(py: Python<'py>, p: Arr<'py>, q: Arr<'py>, out_shape: Vec<usize>) -> PyResult<Out<'py>> {
+fn angle_between<'py>(
+    py: Python<'py>,
+    p: Arr<'py>,
+    q: Arr<'py>,
+    out_shape: Vec<usize>,
+) -> PyResult<Out<'py>> {
     let a = data(&p, 4, "p")?;
     let b = data(&q, 4, "q")?;
     let (na, nb) = (a.len() / 4, b.len() / 4);
@@ -576,7 +591,12 @@ fn align_vectors<'py>(
 /// Davenport angles → quaternions: axes (ma, n, 3) unit and checked by the caller, ma = 1 or m;
 /// angles (m, n) radians.
 #[pyfunction]
-fn from_davenport<'py>(py: Python<'py>, axes: Arr<'py>, angles: Arr<'py>, extrinsic: bool) -> PyResult<Out<'py>> {
+fn from_davenport<'py>(
+    py: Python<'py>,
+    axes: Arr<'py>,
+    angles: Arr<'py>,
+    extrinsic: bool,
+) -> PyResult<Out<'py>> {
     let ax = data(&axes, 3, "axes")?;
     let an = data(&angles, 1, "angles")?;
     let sh = angles.shape();
@@ -654,7 +674,8 @@ impl SplineCore {
         let t = data(&times, 1, "times")?;
         let k = data(&keys, 4, "keys")?;
         let qs: Vec<DQuat> = (0..k.len() / 4).map(|i| quat_at(k, i)).collect();
-        let inner = putar::RotationSpline::try_new(t, &qs).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let inner =
+            putar::RotationSpline::try_new(t, &qs).map_err(|e| PyValueError::new_err(e.to_string()))?;
         Ok(Self { inner })
     }
 
@@ -786,16 +807,17 @@ fn make_single<'py>(cls: &Bound<'py, PyAny>, q: DQuat) -> PyResult<Bound<'py, Py
     let py = cls.py();
     // SAFETY: the 4 elements are written right below, before the array is shared.
     let arr = unsafe { numpy::PyArray2::<f64>::new(py, [1, 4], false) };
-    unsafe { arr.as_slice_mut() }.map_err(|e| PyValueError::new_err(e.to_string()))?.copy_from_slice(&q.to_array());
+    unsafe { arr.as_slice_mut() }
+        .map_err(|e| PyValueError::new_err(e.to_string()))?
+        .copy_from_slice(&q.to_array());
     // object.__new__(cls) without the Python-level call: cls is a plain Python class with
     // __slots__ (checked by the caller passing `Rotation`), so the generic allocator is what
     // object.__new__ would use.
     let tp = cls.downcast::<pyo3::types::PyType>()?;
     // SAFETY: tp is a valid type object; PyType_GenericAlloc returns a new reference or NULL
     // with an exception set, which from_owned_ptr_or_err turns into a PyErr.
-    let obj = unsafe {
-        Bound::from_owned_ptr_or_err(py, pyo3::ffi::PyType_GenericAlloc(tp.as_type_ptr(), 0))?
-    };
+    let obj =
+        unsafe { Bound::from_owned_ptr_or_err(py, pyo3::ffi::PyType_GenericAlloc(tp.as_type_ptr(), 0))? };
     obj.setattr(pyo3::intern!(py, "_quat"), arr)?;
     obj.setattr(pyo3::intern!(py, "_single"), true)?;
     Ok(obj)
@@ -804,7 +826,11 @@ fn make_single<'py>(cls: &Bound<'py, PyAny>, q: DQuat) -> PyResult<Bound<'py, Py
 /// `Rotation.from_quat` for one quaternion given as a float64 (4,) array or 4 numbers; None
 /// otherwise (or for a zero/NaN norm, which the general path reports).
 #[pyfunction]
-fn fast_from_quat<'py>(cls: &Bound<'py, PyAny>, quat: &Bound<'py, PyAny>, scalar_first: bool) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn fast_from_quat<'py>(
+    cls: &Bound<'py, PyAny>,
+    quat: &Bound<'py, PyAny>,
+    scalar_first: bool,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
     let Some(v) = small_floats::<4>(quat) else { return Ok(None) };
     let q = if scalar_first { DQuat::from_xyzw(v[1], v[2], v[3], v[0]) } else { DQuat::from_array(v) };
     let n = q.length();
@@ -816,7 +842,11 @@ fn fast_from_quat<'py>(cls: &Bound<'py, PyAny>, quat: &Bound<'py, PyAny>, scalar
 
 /// `Rotation.apply` for a single rotation and one vector; None otherwise.
 #[pyfunction]
-fn fast_apply<'py>(rot: &Bound<'py, PyAny>, v: &Bound<'py, PyAny>, inverse: bool) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn fast_apply<'py>(
+    rot: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    inverse: bool,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
     let Some(q) = single_quat(rot) else { return Ok(None) };
     let Some(x) = small_floats::<3>(v) else { return Ok(None) };
     let x = DVec3::from_array(x);
@@ -826,7 +856,11 @@ fn fast_apply<'py>(rot: &Bound<'py, PyAny>, v: &Bound<'py, PyAny>, inverse: bool
 
 /// `p * q` for two single rotations; None otherwise.
 #[pyfunction]
-fn fast_mul<'py>(cls: &Bound<'py, PyAny>, p: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+fn fast_mul<'py>(
+    cls: &Bound<'py, PyAny>,
+    p: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some(a), Some(b)) = (single_quat(p), single_quat(q)) else { return Ok(None) };
     make_single(cls, (a * b).normalize()).map(Some)
 }
@@ -898,7 +932,12 @@ fn frame_vectors<'py>(py: Python<'py>, vectors: Arr<'py>, src: &str, dst: &str) 
 /// yaw) degrees; godot / blender / threejs: radians in `order` (default: the engine's).
 #[pyfunction]
 #[pyo3(signature = (engine, angles, order=None))]
-fn engine_euler_to_quats<'py>(py: Python<'py>, engine: &str, angles: Arr<'py>, order: Option<&str>) -> PyResult<Out<'py>> {
+fn engine_euler_to_quats<'py>(
+    py: Python<'py>,
+    engine: &str,
+    angles: Arr<'py>,
+    order: Option<&str>,
+) -> PyResult<Out<'py>> {
     use putar::convention::{blender, godot, threejs, unity, unreal};
     let a = data(&angles, 3, "angles")?;
     let out = new_out(py, &with_tail(&lead_shape(&angles), &[4]));
@@ -933,7 +972,12 @@ fn engine_euler_to_quats<'py>(py: Python<'py>, engine: &str, angles: Arr<'py>, o
 /// Quaternions (n, 4) → engine Euler angles (n, 3), the inverse of `engine_euler_to_quats`.
 #[pyfunction]
 #[pyo3(signature = (engine, quat, order=None))]
-fn quats_to_engine_euler<'py>(py: Python<'py>, engine: &str, quat: Arr<'py>, order: Option<&str>) -> PyResult<Out<'py>> {
+fn quats_to_engine_euler<'py>(
+    py: Python<'py>,
+    engine: &str,
+    quat: Arr<'py>,
+    order: Option<&str>,
+) -> PyResult<Out<'py>> {
     use putar::convention::{blender, godot, threejs, unity, unreal};
     let q = data(&quat, 4, "quat")?;
     let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
