@@ -283,3 +283,67 @@ pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T>
     }
     q.normalize()
 }
+
+// ---------------------------------------------------------------------------------------------
+// Fast slerp without trigonometry.
+// ---------------------------------------------------------------------------------------------
+
+/// Coefficients (α_i, β_i) of the nested product form of [`Quaternion::slerp_fast`], fitted by
+/// iteratively reweighted least squares (a minimax fit) of the rotation-angle error over
+/// t ∈ [0, 1], cos θ ∈ [0, 1]. They start from the exact series of sin(tθ)/sin θ in
+/// (cos θ − 1), whose recurrence has α_i = 1/(i(2i + 1)), β_i = i/(2i + 1), and end far from
+/// it: four fitted terms beat eighteen exact ones.
+const FAST_ALPHA: [f64; 4] =
+    [0.33310466284161533, 0.10259356314441562, 0.08698918969807751, -0.41833451349673617];
+const FAST_BETA: [f64; 4] =
+    [-0.24161021041690137, 0.0054850736685303925, 0.1299734585526945, -1.056788585242249];
+
+/// Proportional to sin(tθ)/sin θ (the common factor drops out when normalizing):
+/// t·(1 + u k₁(1 + u k₂(1 + u k₃(1 + u k₄)))), u = cos θ − 1, k_i = α_i t² − β_i.
+#[inline(always)]
+fn fast_weight<T: Real>(t: T, u: T) -> T {
+    let t2 = t * t;
+    let c = |i: usize| (T::from_f64(FAST_ALPHA[i]), T::from_f64(FAST_BETA[i]));
+    let (a3, b3) = c(3);
+    let (a2, b2) = c(2);
+    let (a1, b1) = c(1);
+    let (a0, b0) = c(0);
+    let mut r = T::ONE + u * (a3 * t2 - b3);
+    r = T::ONE + u * (a2 * t2 - b2) * r;
+    r = T::ONE + u * (a1 * t2 - b1) * r;
+    r = T::ONE + u * (a0 * t2 - b0) * r;
+    t * r
+}
+
+impl<T: Real> Quaternion<T> {
+    /// Slerp without trigonometry: the weights come from a fitted polynomial in t² and cos θ
+    /// (a nested product form, about 30 multiply-adds for both weights, then one
+    /// normalization; no branches, the shortest-path sign is a `copysign`). The polynomial
+    /// fixes the ratio of the two weights — where on the arc the result lies — and the
+    /// normalization its length. Shortest path like [`Quaternion::slerp`].
+    ///
+    /// **Accuracy (measured):** the rotation-angle error against an exact f64 slerp is at most
+    /// **1.3e-6 rad in f64 and 1.5e-6 rad in f32** over all pairs of unit quaternions and all
+    /// t in [0, 1], the input rotation angle swept densely over [0, π] (test
+    /// `tests/fast_slerp.rs` asserts ≤ 1.5e-6 and ≤ 1.6e-6 rad). The result is unit to
+    /// rounding. t = 0 and t = 1 are not reproduced bit-exactly (within the same bound). Outside
+    /// [0, 1] it is not an extrapolation; clamp `t` first. Precondition: unit inputs.
+    ///
+    /// ```
+    /// use putar::DQuat;
+    /// let (a, b) = (DQuat::from_rotation_x(0.3), DQuat::from_rotation_y(2.5));
+    /// let exact = a.slerp(b, 0.3);
+    /// assert!(a.slerp_fast(b, 0.3).angle_between(exact) < 1.5e-6);
+    /// ```
+    #[inline]
+    pub fn slerp_fast(self, end: Self, t: T) -> Self {
+        let d = self.dot(end);
+        let x = d.abs();
+        let u = x - T::ONE;
+        let wa = fast_weight(T::ONE - t, u);
+        let wb = fast_weight(t, u).copysign(d);
+        let q = self * wa + end * wb;
+        // The fit pins the ratio of the weights (the direction on the arc), not their scale.
+        q * (T::ONE / q.length_squared().sqrt())
+    }
+}

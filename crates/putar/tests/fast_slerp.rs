@@ -1,0 +1,127 @@
+//! The fast trigonometry-free slerp: its error bound, swept densely over the input angle and t,
+//! against an exact f64 slerp.
+
+use putar::{DQuat, DVec3, Quat};
+use std::f64::consts::PI;
+
+struct Rng(u64);
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn unit_vec(&mut self) -> DVec3 {
+        loop {
+            let v = DVec3::new(
+                self.uniform() * 2.0 - 1.0,
+                self.uniform() * 2.0 - 1.0,
+                self.uniform() * 2.0 - 1.0,
+            );
+            let l = v.length();
+            if l > 0.1 && l <= 1.0 {
+                return v / l;
+            }
+        }
+    }
+    fn quat(&mut self) -> DQuat {
+        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
+        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
+    }
+}
+
+/// Exact shortest-path slerp in f64, written independently of the library: the relative
+/// rotation's axis-angle, scaled.
+fn exact(a: DQuat, b: DQuat, t: f64) -> DQuat {
+    let r = a.conjugate() * b;
+    let r = if r.w < 0.0 { -r } else { r };
+    let v = r.xyz();
+    let n = v.length();
+    if n == 0.0 {
+        return a;
+    }
+    let half = n.atan2(r.w) * t;
+    a * DQuat::from_scalar_vector(half.cos(), v * (half.sin() / n))
+}
+
+/// Sweeps the rotation angle between the inputs over [0, π] (n_angle steps, plus the ends and
+/// tiny angles), t over [0, 1] (n_t steps), random orientations and signs; returns the max
+/// rotation-angle error and the max |norm − 1| of f64 and f32 fast slerp.
+fn sweep(n_angle: usize, n_t: usize, seed: u64) -> (f64, f64, f64, f64) {
+    let mut rng = Rng(seed);
+    let (mut e64, mut n64, mut e32, mut n32) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut angles: Vec<f64> = (0..=n_angle).map(|i| PI * i as f64 / n_angle as f64).collect();
+    angles.extend([1e-8, 1e-4, PI - 1e-8, PI - 1e-4]);
+    for &angle in &angles {
+        let a = rng.quat();
+        let b = a * DQuat::from_axis_angle(rng.unit_vec(), angle);
+        let b = if rng.uniform() < 0.5 { -b } else { b };
+        let (a32, b32) = (a.cast::<f32>(), b.cast::<f32>());
+        let (a3, b3) = (a32.cast::<f64>(), b32.cast::<f64>());
+        for j in 0..=n_t {
+            let t = j as f64 / n_t as f64;
+            let q = a.slerp_fast(b, t);
+            e64 = e64.max(q.angle_between(exact(a, b, t)));
+            n64 = n64.max((q.length() - 1.0).abs());
+            let q32 = a32.slerp_fast(b32, t as f32).cast::<f64>();
+            e32 = e32.max(q32.angle_between(exact(a3, b3, t)));
+            n32 = n32.max((q32.length() - 1.0).abs());
+        }
+    }
+    (e64, n64, e32, n32)
+}
+
+#[test]
+fn error_bound_dense_sweep() {
+    let (e64, n64, e32, n32) = sweep(5_000, 100, 1);
+    println!("fast slerp max angle error: f64 {e64:e} rad, f32 {e32:e} rad; |norm-1|: {n64:e}, {n32:e}");
+    assert!(e64 <= 1.5e-6, "f64 error {e64}");
+    assert!(e32 <= 1.6e-6, "f32 error {e32}");
+    assert!(n64 <= 1e-15 && n32 <= 3e-7, "not unit: {n64} {n32}");
+    // The target, with room.
+    assert!(e64.max(e32) < 1e-5);
+}
+
+#[test]
+fn error_bound_dense_in_t_near_the_worst_angles() {
+    // The error peaks where the fit is hardest (θ near π, i.e. dot near 0): refine t there.
+    let (e64, _, e32, _) = {
+        let mut rng = Rng(2);
+        let (mut e64, mut e32) = (0.0f64, 0.0f64);
+        for i in 0..=200 {
+            let angle = PI * (0.8 + 0.2 * i as f64 / 200.0);
+            let a = rng.quat();
+            let b = a * DQuat::from_axis_angle(rng.unit_vec(), angle);
+            for j in 0..=1000 {
+                let t = j as f64 / 1000.0;
+                e64 = e64.max(a.slerp_fast(b, t).angle_between(exact(a, b, t)));
+                let q32 = a.cast::<f32>().slerp_fast(b.cast::<f32>(), t as f32).cast::<f64>();
+                e32 = e32.max(q32.angle_between(exact(a.cast::<f32>().cast(), b.cast::<f32>().cast(), t)));
+            }
+        }
+        (e64, 0.0, e32, 0.0)
+    };
+    assert!(e64 <= 1.5e-6 && e32 <= 1.6e-6, "{e64} {e32}");
+}
+
+#[test]
+fn agrees_with_library_slerp_and_takes_the_short_way() {
+    let mut rng = Rng(3);
+    for _ in 0..10_000 {
+        let (a, b, t) = (rng.quat(), rng.quat(), rng.uniform());
+        assert!(a.slerp_fast(b, t).angle_between(a.slerp(b, t)) < 1.5e-6);
+        // Shortest path: the same result for −b (up to sign).
+        assert!(a.slerp_fast(-b, t).angle_between(a.slerp_fast(b, t)) < 1e-12);
+    }
+    // Identical inputs, f32: stays put.
+    let q = Quat::from_rotation_y(0.7);
+    assert!(q.slerp_fast(q, 0.37).angle_between(q) < 1e-6);
+    // NaN in, NaN out.
+    assert!(Quat::NAN.slerp_fast(q, 0.5).is_nan());
+}
