@@ -55,6 +55,7 @@ mod quat;
 mod real;
 mod rotation_spline;
 mod sym4;
+pub mod track;
 mod vec3;
 
 pub use convention::{Frame, FrameChange, Handedness, SignedAxis};
