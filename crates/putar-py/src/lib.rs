@@ -497,8 +497,10 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
     if tk.len() != nk || nk < 2 {
         return Err(PyValueError::new_err("slerp: need at least 2 keys, one time per key"));
     }
-    let deltas: Vec<DVec3> =
-        (0..nk - 1).map(|i| (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_rotation_vector()).collect();
+    // Per segment: the relative rotation as (unit axis, angle in [0, π]); then each sample is
+    // one sin/cos (from_axis_angle) and one product.
+    let deltas: Vec<(DVec3, f64)> =
+        (0..nk - 1).map(|i| (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_axis_angle()).collect();
     let out = new_out(py, &[tt.len(), 4]);
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
@@ -513,7 +515,8 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
                 p.saturating_sub(1).min(nk - 2)
             };
             let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
-            let q = quat_at(k, seg) * DQuat::from_rotation_vector(deltas[seg] * alpha);
+            let (axis, angle) = deltas[seg];
+            let q = quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha);
             put_quat(o, q.normalize())
         })
     });
