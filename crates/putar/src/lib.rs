@@ -49,6 +49,7 @@ mod interop;
 mod interp;
 mod mat3;
 mod matrix;
+mod mean;
 pub mod motion;
 mod mrp;
 mod quat;
