@@ -1012,10 +1012,115 @@ fn quats_to_engine_euler<'py>(
     Ok(out)
 }
 
+// ---------------------------------------------------------------------------------------
+// Animation extras: pairwise (fast) slerp, squad / C² B-spline through keys, glTF tracks.
+
+/// Pairwise shortest-path slerp of a (na, 4) and b (nb, 4) at t (nt,), each count 1 or n;
+/// `fast` uses the core's trig-free `slerp_fast` (max error ~1.3e-6 rad).
+#[pyfunction]
+fn slerp_pairs<'py>(
+    py: Python<'py>,
+    a: Arr<'py>,
+    b: Arr<'py>,
+    t: Arr<'py>,
+    fast: bool,
+) -> PyResult<Out<'py>> {
+    let qa = data(&a, 4, "a")?;
+    let qb = data(&b, 4, "b")?;
+    let tt = data(&t, 1, "t")?;
+    let (na, nb, nt) = (qa.len() / 4, qb.len() / 4, tt.len());
+    let n = na.max(nb).max(nt);
+    let n = if na == 0 || nb == 0 || nt == 0 { 0 } else { n };
+    if [na, nb, nt].iter().any(|&k| !(k == 1 || k == n)) && n != 0 {
+        return Err(PyValueError::new_err("slerp: a, b and t must have 1 or the same number of items"));
+    }
+    let out = new_out(py, &[n, 4]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    let pick = |k: usize, i: usize| if k == 1 { 0 } else { i };
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            let (x, y, u) = (quat_at(qa, pick(na, i)), quat_at(qb, pick(nb, i)), tt[pick(nt, i)]);
+            put_quat(o, if fast { x.slerp_fast(y, u) } else { x.slerp(y, u) })
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// Keys (k, 4) sampled at parameters u (n,) with the C¹ squad (Catmull-Rom-like) curve
+/// (`bspline = false`) or the C² cumulative cubic B-spline of the keys as control points.
+#[pyfunction]
+fn key_curve<'py>(py: Python<'py>, keys: Arr<'py>, u: Arr<'py>, bspline: bool) -> PyResult<Out<'py>> {
+    let k = data(&keys, 4, "keys")?;
+    let uu = data(&u, 1, "u")?;
+    let ks: Vec<DQuat> = (0..k.len() / 4).map(|i| quat_at(k, i)).collect();
+    let out = new_out(py, &[uu.len(), 4]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    py.allow_threads(|| {
+        for_each_out::<4, _>(o, |i, o| {
+            put_quat(
+                o,
+                if bspline { putar::cubic_bspline(&ks, uu[i]) } else { putar::catmull_rom(&ks, uu[i]) },
+            )
+        })
+    });
+    drop(w);
+    Ok(out)
+}
+
+/// The core's glTF-style [`putar::track::RotationTrack`] behind `putar.RotationTrack`.
+#[pyclass(frozen, module = "putar._putar")]
+struct TrackCore {
+    inner: putar::track::RotationTrack<f64>,
+}
+
+#[pymethods]
+impl TrackCore {
+    /// times (k,), values (k, 4) or (3k, 4) for CUBICSPLINE, interpolation "STEP" / "LINEAR" /
+    /// "CUBICSPLINE".
+    #[new]
+    fn new(times: Arr<'_>, values: Arr<'_>, interpolation: &str) -> PyResult<Self> {
+        use putar::track::Interpolation;
+        let mode = match interpolation {
+            "STEP" => Interpolation::Step,
+            "LINEAR" => Interpolation::Linear,
+            "CUBICSPLINE" => Interpolation::CubicSpline,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "interpolation must be 'STEP', 'LINEAR' or 'CUBICSPLINE', got {other:?}"
+                )))
+            }
+        };
+        let t = data(&times, 1, "times")?.to_vec();
+        let v = data(&values, 4, "values")?;
+        let qs: Vec<DQuat> = (0..v.len() / 4).map(|i| quat_at(v, i)).collect();
+        let inner = putar::track::RotationTrack::try_new(t, qs, mode).map_err(val_err)?;
+        Ok(Self { inner })
+    }
+
+    /// Samples (n, 4) at times t (n,), clamped outside the key range.
+    fn sample<'py>(&self, py: Python<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
+        let tt = data(&t, 1, "t")?;
+        let out = new_out(py, &[tt.len(), 4]);
+        let mut w = out.readwrite();
+        let o = w.as_slice_mut()?;
+        let os = putar::batch::quats_from_flat_mut(o).map_err(val_err)?;
+        let s = &self.inner;
+        py.allow_threads(|| s.sample_into(tt, os)).map_err(val_err)?;
+        drop(w);
+        Ok(out)
+    }
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SplineCore>()?;
+    m.add_class::<TrackCore>()?;
+    m.add_function(wrap_pyfunction!(slerp_pairs, m)?)?;
+    m.add_function(wrap_pyfunction!(key_curve, m)?)?;
     m.add_function(wrap_pyfunction!(swing_twist, m)?)?;
     m.add_function(wrap_pyfunction!(frame_quats, m)?)?;
     m.add_function(wrap_pyfunction!(frame_vectors, m)?)?;

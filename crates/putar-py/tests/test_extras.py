@@ -68,3 +68,48 @@ def test_engine_euler_presets():
         putar.from_engine_euler("quake", [0, 0, 0])
     with pytest.raises(ValueError):
         putar.from_engine_euler("godot", [0, 0, 0], order="XXY")
+
+
+def test_pairwise_slerp_exact_and_fast():
+    a, b = R.random(500, rng=5), R.random(500, rng=6)
+    t = RNG.uniform(0, 1, size=500)
+    exact = putar.slerp(a, b, t)
+    # Reference: a * (a⁻¹ b)^t along the shortest path (scipy-style via rotation vectors).
+    rel = a.inv() * b
+    ref = a * R.from_rotvec(rel.as_rotvec() * t[:, None])
+    np.testing.assert_allclose(exact.as_matrix(), ref.as_matrix(), atol=1e-12)
+    fast = putar.slerp(a, b, t, fast=True)
+    err = (fast.inv() * exact).magnitude()
+    assert err.max() < 2e-6, err.max()
+    one = putar.slerp(a[0], b[0], 0.25)
+    assert one.single
+    np.testing.assert_allclose(one.as_matrix(), putar.slerp(a[:1], b[:1], [0.25])[0].as_matrix(), atol=1e-15)
+
+
+def test_squad_and_bspline_curves():
+    keys = R.random(6, rng=7)
+    for i in range(6):
+        assert (putar.squad(keys, float(i)).inv() * keys[i]).magnitude() < 1e-12
+    u = np.linspace(0, 5, 2001)
+    c = putar.squad(keys, u)
+    steps = (c[:-1].inv() * c[1:]).magnitude()
+    assert steps.max() < 20 * np.median(steps)  # no jumps
+    b = putar.bspline(keys, np.linspace(0, 3, 1001))
+    bs = (b[:-1].inv() * b[1:]).magnitude()
+    assert np.all(np.isfinite(bs)) and bs.max() < 20 * np.median(bs)
+    with pytest.raises(ValueError):
+        putar.squad(keys[0], 0.5)
+
+
+def test_rotation_track_gltf():
+    times = np.array([0.0, 1.0, 3.0])
+    vals = R.from_rotvec([[0, 0, 0], [0, 0, 1.0], [0, 0, 2.0]])
+    tr = putar.RotationTrack(times, vals, "LINEAR")
+    np.testing.assert_allclose(tr(2.0).as_rotvec(), [0, 0, 1.5], atol=1e-15)
+    np.testing.assert_allclose(tr([-1.0, 5.0]).as_rotvec(), [[0, 0, 0], [0, 0, 2.0]], atol=1e-15)
+    st = putar.RotationTrack(times, vals, "STEP")
+    np.testing.assert_allclose(st(2.9).as_rotvec(), [0, 0, 1.0], atol=1e-15)
+    with pytest.raises(ValueError, match="increasing"):
+        putar.RotationTrack([0.0, 0.0, 1.0], vals)
+    with pytest.raises(ValueError, match="interpolation"):
+        putar.RotationTrack(times, vals, "BEZIER")

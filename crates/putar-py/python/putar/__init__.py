@@ -33,6 +33,10 @@ __all__ = [
     "convert_vectors",
     "from_engine_euler",
     "as_engine_euler",
+    "slerp",
+    "squad",
+    "bspline",
+    "RotationTrack",
 ]
 
 _SEQ_AXES_MSG = "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {}"
@@ -886,3 +890,65 @@ def as_engine_euler(rotation, engine, order=None):
     q, shape, single = _quats_of(rotation)
     e = _putar.quats_to_engine_euler(engine, _c(q), order).reshape(shape[:-1] + (3,))
     return e[0] if single else e
+
+
+def slerp(a, b, t, *, fast=False):
+    """Pairwise shortest-path slerp between rotations ``a`` and ``b`` at fractions ``t``
+    (each broadcast: one item or N). ``fast=True`` uses the core's trig-free polynomial slerp
+    (max error about 1.3e-6 rad, several times cheaper)."""
+    qa, _, sa = _quats_of(a)
+    qb, _, sb = _quats_of(b)
+    tt = _f64(t)
+    single = sa and sb and tt.ndim == 0
+    q = _putar.slerp_pairs(_c(qa), _c(qb), _c(tt.reshape(-1)), bool(fast))
+    return Rotation._raw(q[0] if single else q, single)
+
+
+def squad(keys, u):
+    """C¹ curve through ``keys`` (uniformly spaced: key i at u = i) built from Shoemake's
+    squad with Catmull-Rom-like tangents; ``u`` is clamped to [0, len(keys) − 1]."""
+    return _key_curve(keys, u, False)
+
+
+def bspline(controls, u):
+    """C² cumulative cubic B-spline (Kim, Kim & Shin 1995) with ``controls`` as control
+    rotations on uniform knots; segment i covers u in [i, i + 1], i = 0 … len − 4."""
+    return _key_curve(controls, u, True)
+
+
+def _key_curve(keys, u, bsp):
+    q, _, single = _quats_of(keys)
+    if single:
+        raise ValueError("`keys` must be a sequence of rotations.")
+    uu = _f64(u)
+    r = _putar.key_curve(_c(q), _c(uu.reshape(-1)), bsp)
+    return Rotation._raw(r[0], True) if uu.ndim == 0 else Rotation._raw(r, False)
+
+
+class RotationTrack:
+    """A glTF 2.0 rotation animation channel: key ``times`` and ``values`` sampled with
+    'STEP', 'LINEAR' (shortest-path slerp) or 'CUBICSPLINE' (Hermite then normalize; values
+    are in-tangent, value, out-tangent per key as raw ``(3k, 4)`` xyzw rows), clamped outside
+    the key range."""
+
+    def __init__(self, times, values, interpolation="LINEAR"):
+        t = _f64(times)
+        if isinstance(values, Rotation):
+            v = values._quat.reshape(-1, 4)
+        else:
+            v = _f64(values)
+            if v.ndim != 2 or v.shape[-1] != 4:
+                raise ValueError(f"Expected `values` to have shape (N, 4), got {v.shape}")
+        if t.ndim != 1:
+            raise ValueError("`times` must be 1-dimensional.")
+        self.times = t
+        self.interpolation = interpolation
+        self._core = _putar.TrackCore(_c(t), _c(v), interpolation)
+
+    def __call__(self, times):
+        """Sampled rotations at ``times`` (scalar → single rotation)."""
+        tt = _f64(times)
+        r = self._core.sample(_c(tt.reshape(-1)))
+        return Rotation._raw(r[0], True) if tt.ndim == 0 else Rotation._raw(r, False)
+
+    sample = __call__
