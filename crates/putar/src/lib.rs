@@ -36,6 +36,7 @@ extern crate alloc;
 mod axis_angle;
 pub mod batch;
 pub mod camera;
+pub mod compress;
 mod construct;
 pub mod convention;
 mod davenport;
