@@ -1114,11 +1114,83 @@ impl TrackCore {
     }
 }
 
+// ---------------------------------------------------------------------------------------
+// Smallest-three compression (32, 48 or 64 bits per rotation).
+
+/// Packs quats (n, 4) with the core's smallest-three encoder: uint32 (n,) for 32 bits,
+/// uint16 (n, 3) for 48, uint64 (n,) for 64.
+#[pyfunction]
+fn pack<'py>(py: Python<'py>, quat: Arr<'py>, bits: u32) -> PyResult<Bound<'py, PyAny>> {
+    let q = data(&quat, 4, "quat")?;
+    let n = q.len() / 4;
+    match bits {
+        32 => {
+            let v: Vec<u32> = py.allow_threads(|| (0..n).map(|i| quat_at(q, i).pack32()).collect());
+            Ok(numpy::PyArray1::from_vec(py, v).into_any())
+        }
+        48 => {
+            let v: Vec<u16> = py.allow_threads(|| (0..n).flat_map(|i| quat_at(q, i).pack48()).collect());
+            Ok(numpy::PyArray1::from_vec(py, v).reshape([n, 3])?.into_any())
+        }
+        64 => {
+            let v: Vec<u64> = py.allow_threads(|| (0..n).map(|i| quat_at(q, i).pack64()).collect());
+            Ok(numpy::PyArray1::from_vec(py, v).into_any())
+        }
+        other => Err(PyValueError::new_err(format!("`bits` must be 32, 48 or 64, got {other}"))),
+    }
+}
+
+fn unpacked<'py>(py: Python<'py>, qs: Result<Vec<DQuat>, (usize, putar::Error)>) -> PyResult<Out<'py>> {
+    let qs = qs.map_err(|(i, e)| PyValueError::new_err(format!("item {i}: {e}")))?;
+    let out = new_out(py, &[qs.len(), 4]);
+    let mut w = out.readwrite();
+    let o = w.as_slice_mut()?;
+    for (k, q) in qs.iter().enumerate() {
+        o[4 * k..4 * k + 4].copy_from_slice(&q.to_array());
+    }
+    drop(w);
+    Ok(out)
+}
+
+/// Unpacks uint32 (n,) words from `pack(.., 32)`, rejecting bit patterns no packer produces.
+#[pyfunction]
+fn unpack32<'py>(py: Python<'py>, words: numpy::PyReadonlyArray1<'py, u32>) -> PyResult<Out<'py>> {
+    let w = words.as_slice()?;
+    unpacked(py, w.iter().enumerate().map(|(i, &b)| DQuat::try_unpack32(b).map_err(|e| (i, e))).collect())
+}
+
+/// Unpacks uint16 (n, 3) words from `pack(.., 48)`.
+#[pyfunction]
+fn unpack48<'py>(py: Python<'py>, words: numpy::PyReadonlyArray2<'py, u16>) -> PyResult<Out<'py>> {
+    let w = words.as_slice()?;
+    if words.shape()[1] != 3 {
+        return Err(PyValueError::new_err("48-bit packed rotations must have shape (N, 3)"));
+    }
+    unpacked(
+        py,
+        w.chunks_exact(3)
+            .enumerate()
+            .map(|(i, c)| DQuat::try_unpack48([c[0], c[1], c[2]]).map_err(|e| (i, e)))
+            .collect(),
+    )
+}
+
+/// Unpacks uint64 (n,) words from `pack(.., 64)`.
+#[pyfunction]
+fn unpack64<'py>(py: Python<'py>, words: numpy::PyReadonlyArray1<'py, u64>) -> PyResult<Out<'py>> {
+    let w = words.as_slice()?;
+    unpacked(py, w.iter().enumerate().map(|(i, &b)| DQuat::try_unpack64(b).map_err(|e| (i, e))).collect())
+}
+
 /// The compiled half of the `putar` Python package.
 #[pymodule]
 fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SplineCore>()?;
     m.add_class::<TrackCore>()?;
+    m.add_function(wrap_pyfunction!(pack, m)?)?;
+    m.add_function(wrap_pyfunction!(unpack32, m)?)?;
+    m.add_function(wrap_pyfunction!(unpack48, m)?)?;
+    m.add_function(wrap_pyfunction!(unpack64, m)?)?;
     m.add_function(wrap_pyfunction!(slerp_pairs, m)?)?;
     m.add_function(wrap_pyfunction!(key_curve, m)?)?;
     m.add_function(wrap_pyfunction!(swing_twist, m)?)?;

@@ -113,3 +113,25 @@ def test_rotation_track_gltf():
         putar.RotationTrack([0.0, 0.0, 1.0], vals)
     with pytest.raises(ValueError, match="interpolation"):
         putar.RotationTrack(times, vals, "BEZIER")
+
+
+@pytest.mark.parametrize("bits,max_deg", [(32, 0.152), (48, 0.0047), (64, 0.000147)])
+def test_smallest_three_compression(bits, max_deg):
+    r = R.random(20000, rng=bits)
+    packed = putar.compress(r, bits)
+    assert packed.dtype == {32: np.uint32, 48: np.uint16, 64: np.uint64}[bits]
+    back = putar.decompress(packed, bits)
+    err = np.degrees((back.inv() * r).magnitude())
+    assert err.max() <= max_deg * 1.0001, err.max()
+    assert err.max() > max_deg / 20  # the quantisation is really there
+    one = putar.decompress(putar.compress(r[3], bits), bits)
+    assert one.single and np.degrees((one.inv() * r[3]).magnitude()) <= max_deg
+    nd = putar.compress(R.random(shape=(2, 5), rng=1), bits)
+    assert putar.decompress(nd, bits).shape == (2, 5)
+    with pytest.raises(ValueError, match="bits"):
+        putar.compress(r, 16)
+
+
+def test_decompress_rejects_invalid_patterns():
+    with pytest.raises(ValueError, match="item 1"):
+        putar.decompress(np.array([putar.compress(R.identity()), 0xFFFFFFFF], dtype=np.uint32), 32)

@@ -37,6 +37,8 @@ __all__ = [
     "squad",
     "bspline",
     "RotationTrack",
+    "compress",
+    "decompress",
 ]
 
 _SEQ_AXES_MSG = "Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {}"
@@ -952,3 +954,32 @@ class RotationTrack:
         return Rotation._raw(r[0], True) if tt.ndim == 0 else Rotation._raw(r, False)
 
     sample = __call__
+
+
+_PACKED = {32: (np.uint32, ()), 48: (np.uint16, (3,)), 64: (np.uint64, ())}
+
+
+def compress(rotation, bits=32):
+    """Smallest-three compression: 32 bits (max error 0.152°), 48 bits (0.0047°) or 64 bits
+    (0.000147°) per rotation. Returns uint32 ``shape``, uint16 ``shape + (3,)`` or uint64
+    ``shape`` arrays."""
+    if bits not in _PACKED:
+        raise ValueError(f"`bits` must be 32, 48 or 64, got {bits}")
+    q, shape, single = _quats_of(rotation)
+    out = _putar.pack(_c(q), int(bits))
+    lead = () if single else shape[:-1]
+    return out.reshape(lead + _PACKED[bits][1])
+
+
+def decompress(data, bits=32):
+    """Rotations from :func:`compress` output; ValueError for bit patterns no packer makes."""
+    if bits not in _PACKED:
+        raise ValueError(f"`bits` must be 32, 48 or 64, got {bits}")
+    dtype, tail = _PACKED[bits]
+    a = np.asarray(data, dtype=dtype)  # (ascontiguousarray would turn 0-d into 1-d)
+    lead = a.shape[: a.ndim - len(tail)]
+    if a.shape[len(lead):] != tail:
+        raise ValueError(f"Expected {bits}-bit packed data of shape (..., {', '.join(map(str, tail))}), got {a.shape}")
+    flat = np.ascontiguousarray(a.reshape((-1,) + tail))
+    q = {32: _putar.unpack32, 48: _putar.unpack48, 64: _putar.unpack64}[bits](flat)
+    return Rotation._raw(q.reshape(lead + (4,)), len(lead) == 0)
