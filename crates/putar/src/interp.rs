@@ -293,9 +293,9 @@ pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T>
 /// t ∈ [0, 1], cos θ ∈ [0, 1]. They start from the exact series of sin(tθ)/sin θ in
 /// (cos θ − 1), whose recurrence has α_i = 1/(i(2i + 1)), β_i = i/(2i + 1), and end far from
 /// it: four fitted terms beat eighteen exact ones.
-const FAST_ALPHA: [f64; 4] =
+pub(crate) const FAST_ALPHA: [f64; 4] =
     [0.33310466284161533, 0.10259356314441562, 0.08698918969807751, -0.41833451349673617];
-const FAST_BETA: [f64; 4] =
+pub(crate) const FAST_BETA: [f64; 4] =
     [-0.24161021041690137, 0.0054850736685303925, 0.1299734585526945, -1.056788585242249];
 
 /// Proportional to sin(tθ)/sin θ (the common factor drops out when normalizing):
