@@ -218,6 +218,9 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
             let mut out = vec![Quat::IDENTITY; n];
             if slerp {
                 g.bench_function("putar", |b| b.iter(|| best.slerp_pairs(&d.q, &d.r, t, &mut out).unwrap()));
+                g.bench_function("putar_fast", |b| {
+                    b.iter(|| best.slerp_fast_pairs(&d.q, &d.r, t, &mut out).unwrap())
+                });
             } else {
                 g.bench_function("putar", |b| b.iter(|| best.mul_pairs(&d.q, &d.r, &mut out).unwrap()));
             }

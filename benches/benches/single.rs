@@ -137,6 +137,16 @@ macro_rules! body {
             });
             gr.finish();
 
+            // putar's trig-free fast slerp against its exact slerp, same inputs.
+            let mut gr = g(c, "fast_slerp");
+            run(&mut gr, "putar_exact", zip3(map(&d.q, pq), map(&d.r, pq), ts.clone()), |(a, b, t)| {
+                a.slerp(*b, *t)
+            });
+            run(&mut gr, "putar_fast", zip3(map(&d.q, pq), map(&d.r, pq), ts.clone()), |(a, b, t)| {
+                a.slerp_fast(*b, *t)
+            });
+            gr.finish();
+
             let mut gr = g(c, "nlerp");
             run(&mut gr, "putar", zip3(map(&d.q, pq), map(&d.r, pq), ts.clone()), |(a, b, t)| {
                 a.nlerp(*b, *t)

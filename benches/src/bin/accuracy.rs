@@ -21,7 +21,7 @@ use std::path::PathBuf;
 /// Errors up to this (≈ 4 f32 ulp at 1) are rounding-level.
 const ROUNDING: f64 = 5e-7;
 
-const LIBS: [&str; 5] = ["putar", "glam", "nalgebra", "cgmath", "ultraviolet"];
+const LIBS: [&str; 6] = ["putar", "putar fast slerp", "glam", "nalgebra", "cgmath", "ultraviolet"];
 
 /// Max and 99.9th percentile of a set of errors; NaN counts as infinite (a failure).
 #[derive(Clone, Copy, Debug)]
@@ -117,6 +117,9 @@ struct Row {
 fn measure<I>(inputs: &[I], f: &dyn Fn(&str, &I) -> Option<f64>) -> Vec<(&'static str, Option<Stats>)> {
     LIBS.iter()
         .map(|&lib| {
+            if lib == "putar fast slerp" && inputs.first().and_then(|x| f(lib, x)).is_none() {
+                return (lib, None);
+            }
             let e: Vec<f64> = inputs.iter().filter_map(|x| f(lib, x)).collect();
             (lib, if e.is_empty() { None } else { Some(stats(e)) })
         })
@@ -158,6 +161,9 @@ fn main() {
 
     // ---------------- product ----------------
     let prod = |lib: &str, &(a, b): &(DQuat, DQuat)| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = a * b;
         let r = match lib {
             "putar" => (a.cast::<f32>() * b.cast::<f32>()).cast(),
@@ -190,6 +196,9 @@ fn main() {
 
     // ---------------- rotate vector ----------------
     let rot = |lib: &str, &(q, v): &(DQuat, DVec3)| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = q * v;
         let r = match lib {
             "putar" => (q.cast::<f32>() * v.cast::<f32>()).cast(),
@@ -235,6 +244,9 @@ fn main() {
 
     // ---------------- inverse (non-unit) ----------------
     let inv = |lib: &str, q: &DQuat| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = q.inverse();
         let r = match lib {
             "putar" => q.cast::<f32>().inverse().cast(),
@@ -270,6 +282,9 @@ fn main() {
 
     // ---------------- normalize ----------------
     let nrm = |lib: &str, q: &DQuat| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = q.normalize();
         let r = match lib {
             "putar" => q.cast::<f32>().normalize().cast(),
@@ -302,6 +317,7 @@ fn main() {
         let tf = t as f32;
         let r = match lib {
             "putar" => a.cast::<f32>().slerp(b.cast::<f32>(), tf).cast(),
+            "putar fast slerp" => a.cast::<f32>().slerp_fast(b.cast::<f32>(), tf).cast(),
             "glam" => from_glam(glam_q(a).slerp(glam_q(b), tf)),
             "nalgebra" => match na_q(a).try_slerp(&na_q(b), tf, 1e-6) {
                 Some(q) => from_na(q),
@@ -325,6 +341,9 @@ fn main() {
         libs: measure(&adv, &slerp),
     });
     let nlerp = |lib: &str, &(a, b, t): &(DQuat, DQuat, f64)| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let tf = t as f32;
         // nalgebra's nlerp does not take the shortest path: its reference is the unflipped nlerp.
         let reference = if lib == "nalgebra" { a.lerp(b, t).normalize() } else { a.nlerp(b, t) };
@@ -341,6 +360,9 @@ fn main() {
 
     // ---------------- matrices ----------------
     let to_m = |lib: &str, q: &DQuat| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = q.to_mat3();
         let r = match lib {
             "putar" => q.cast::<f32>().to_mat3().cast(),
@@ -381,6 +403,9 @@ fn main() {
         libs: measure(&qa, &to_m),
     });
     let from_m = |lib: &str, mm: &DMat3| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = DQuat::from_mat3(mm);
         let r = match lib {
             "putar" => putar::Quat::from_mat3(&mm.cast()).cast(),
@@ -411,6 +436,9 @@ fn main() {
     // ---------------- Euler ----------------
     // Each library in its own default order; reference: the library's own f64 constructor.
     let from_e = |lib: &str, a: &[f64; 3]| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let f = a.map(|x| x as f32);
         let (r, reference) = match lib {
             "putar" => {
@@ -460,6 +488,9 @@ fn main() {
     });
 
     let to_e = |lib: &str, q: &DQuat| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let rebuilt = match lib {
             "putar" => {
                 let (a, _) = q.cast::<f32>().to_euler(EulerSeq::XYZ);
@@ -498,6 +529,9 @@ fn main() {
         })
         .collect();
     let to_e_lock = |lib: &str, a: &[f64; 3]| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let q = match lib {
             "putar" | "glam" => DQuat::from_euler(EulerSeq::XYZ, *a),
             "nalgebra" => {
@@ -525,6 +559,9 @@ fn main() {
 
     // ---------------- from-to ----------------
     let from_to = |lib: &str, &(a, b): &(DVec3, DVec3)| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let r = match lib {
             "putar" => putar::Quat::from_to_rotation(a.cast(), b.cast()).cast(),
             "glam" => from_glam(glam::Quat::from_rotation_arc(glam_v(a), glam_v(b))),
@@ -567,6 +604,9 @@ fn main() {
 
     // ---------------- axis-angle ----------------
     let from_aa = |lib: &str, &(ax, an): &(DVec3, f64)| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let reference = DQuat::from_axis_angle(ax, an);
         let af = an as f32;
         let r = match lib {
@@ -604,6 +644,9 @@ fn main() {
         libs: measure(&aa, &from_aa),
     });
     let to_aa = |lib: &str, q: &DQuat| -> Option<f64> {
+        if lib == "putar fast slerp" {
+            return None;
+        }
         let rebuilt = match lib {
             "putar" => {
                 let (a, t) = q.cast::<f32>().to_axis_angle();
@@ -667,7 +710,12 @@ fn main() {
          (or `None`).\n",
         3 * m
     );
-    let _ = writeln!(md, "Each cell: max / 99.9th percentile.\n");
+    let _ = writeln!(
+        md,
+        "Each cell: max / 99.9th percentile. \"putar fast slerp\" is `Quaternion::slerp_fast` (trig-free, \
+         documented bound 1.6e-6 rad), shown on the slerp rows only; putar's most-accurate comparisons \
+         below use exact putar.\n"
+    );
     let _ = writeln!(md, "| operation | inputs | metric | {} |", LIBS.join(" | "));
     let _ = writeln!(md, "|---|---|---|{}", "---|".repeat(LIBS.len()));
     let mut notes: Vec<String> = Vec::new();
@@ -687,7 +735,7 @@ fn main() {
         let putar = r.libs[0].1.expect("putar has every operation");
         let mut better: Vec<String> = Vec::new();
         let mut significant = false;
-        for (lib, s) in &r.libs[1..] {
+        for (lib, s) in &r.libs[2..] {
             if let Some(s) = s {
                 if s.max < putar.max {
                     better.push(format!("{lib} max {:.2e}", s.max));

@@ -303,6 +303,16 @@ fn main() {
             }
             let _ = writeln!(md, "{row}");
         }
+        if let Some(g) = res.get(&format!("batch_{label}/slerp_pairs")) {
+            if let (Some(f), Some(p)) = (g.get("putar_fast"), g.get("putar")) {
+                let _ = writeln!(
+                    md,
+                    "\n`slerp_fast_pairs` (trig-free fast slerp): {} per element, {:.2}× the speed of `slerp_pairs`.",
+                    fmt_ns(f.per_element()),
+                    p.per_element() / f.per_element()
+                );
+            }
+        }
         let _ = writeln!(md);
     }
 

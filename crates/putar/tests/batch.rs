@@ -271,6 +271,10 @@ macro_rules! batch_tests {
                 for i in 0..50 {
                     assert_eq!(o[i], a[i].slerp(b[i], t[i]));
                 }
+                s.slerp_fast_pairs_each(&a, &b, &t, &mut o).unwrap();
+                for i in 0..50 {
+                    assert_eq!(o[i], a[i].slerp_fast(b[i], t[i]));
+                }
                 let mut ov = vec![Vector3::ZERO; 50];
                 s.rotate_each(&a, &v, &mut ov).unwrap();
                 for i in 0..50 {
@@ -362,6 +366,27 @@ macro_rules! batch_tests {
                             &format!("{name} nlerp_pairs t={t1} n={n} off={off}"),
                         );
                     }
+                    // Fast slerp is defined for t in [0, 1].
+                    let tc: Vec<T> = t.iter().map(|x| x.clamp(0.0, 1.0)).collect();
+                    for t1 in [0.0, 0.3, 1.0] {
+                        let t1 = t1 as T;
+                        s.slerp_fast_pairs(a, b, t1, &mut want).unwrap();
+                        batch.slerp_fast_pairs(a, b, t1, &mut got[off..]).unwrap();
+                        close(
+                            &flat_q(&want),
+                            &flat_q(&got[off..]),
+                            TOL,
+                            &format!("{name} slerp_fast_pairs t={t1} n={n} off={off}"),
+                        );
+                    }
+                    s.slerp_fast_pairs_each(a, b, &tc, &mut want).unwrap();
+                    batch.slerp_fast_pairs_each(a, b, &tc, &mut got[off..]).unwrap();
+                    close(
+                        &flat_q(&want),
+                        &flat_q(&got[off..]),
+                        TOL,
+                        &format!("{name} slerp_fast_pairs_each n={n} off={off}"),
+                    );
                     s.slerp_pairs_each(a, b, t, &mut want).unwrap();
                     batch.slerp_pairs_each(a, b, t, &mut got[off..]).unwrap();
                     close(
@@ -509,6 +534,8 @@ macro_rules! batch_tests {
                         batch.slerp_pairs_each(&q, &q, &t, &mut oq[..]),
                         batch.nlerp_pairs(&q, &q, 0.5, &mut oq),
                         batch.nlerp_pairs_each(&q[..8], &q[..8], &t[..7], &mut oq),
+                        batch.slerp_fast_pairs(&q, &q, 0.5, &mut oq),
+                        batch.slerp_fast_pairs_each(&q[..8], &q[..8], &t[..7], &mut oq),
                         batch.quats_to_mat3(&q, &mut om),
                         batch.mat3_to_quats(&m, &mut oq),
                         batch.euler_to_quats(EulerSeq::XYZ, &[[0.0; 3]; 9], &mut oq),

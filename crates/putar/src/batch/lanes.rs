@@ -444,6 +444,47 @@ fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     Some([l[0] * inv, l[1] * inv, l[2] * inv, l[3] * inv])
 }
 
+/// The weight of `Quaternion::slerp_fast` (interp.rs), lane by lane, with its coefficients.
+#[inline(always)]
+fn fast_weight<L: Lanes>(t: L, u: L) -> L {
+    let one = L::splat(L::S::ONE);
+    let t2 = t * t;
+    let c = |i: usize| {
+        (
+            L::splat(L::S::from_f64(crate::interp::FAST_ALPHA[i])),
+            L::splat(L::S::from_f64(crate::interp::FAST_BETA[i])),
+        )
+    };
+    let (a3, b3) = c(3);
+    let (a2, b2) = c(2);
+    let (a1, b1) = c(1);
+    let (a0, b0) = c(0);
+    let mut r = one + u * (a3 * t2 - b3);
+    r = one + u * (a2 * t2 - b2) * r;
+    r = one + u * (a1 * t2 - b1) * r;
+    r = one + u * (a0 * t2 - b0) * r;
+    t * r
+}
+
+/// `Quaternion::slerp_fast` of one group (never needs the scalar path).
+#[inline(always)]
+fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+    let one = L::splat(L::S::ONE);
+    let d = dot4(a, b);
+    let u = d.abs() - one;
+    let wa = fast_weight(one - t, u);
+    // copysign(weight, d)
+    let wb = fast_weight(t, u).abs().or(d.and(L::sign_bit()));
+    let q = [
+        a[0].mul_add(wa, b[0] * wb),
+        a[1].mul_add(wa, b[1] * wb),
+        a[2].mul_add(wa, b[2] * wb),
+        a[3].mul_add(wa, b[3] * wb),
+    ];
+    let inv = one / dot4(q, q).sqrt();
+    Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
+}
+
 macro_rules! pairs_kernel {
     ($name:ident, $each:ident, $lanes:ident, $scalar:ident, $scalar_each:ident) => {
         #[inline(always)]
@@ -516,6 +557,13 @@ macro_rules! pairs_kernel {
 
 pairs_kernel!(slerp_pairs, slerp_pairs_each, slerp_lanes, slerp_pairs, slerp_pairs_each);
 pairs_kernel!(nlerp_pairs, nlerp_pairs_each, nlerp_lanes, nlerp_pairs, nlerp_pairs_each);
+pairs_kernel!(
+    slerp_fast_pairs,
+    slerp_fast_pairs_each,
+    slerp_fast_lanes,
+    slerp_fast_pairs,
+    slerp_fast_pairs_each
+);
 
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {

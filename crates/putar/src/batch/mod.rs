@@ -13,7 +13,7 @@
 //! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
 //! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
 //! slerp uses polynomial sine / arc-cosine and agrees within 2e-6 (f32) and 1e-14 (f64)
-//! per component; nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
+//! per component; fast slerp within 1e-6 (f32) / 1e-14 (f64); nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
 //! does not cover (huge interpolation parameters, norms that need rescaling) are computed by the
 //! scalar path.
 //!
@@ -134,6 +134,10 @@ mod private {
         pub nlerp_pairs: fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], T, &mut [crate::Quaternion<T>]),
         pub nlerp_pairs_each:
             fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], &[T], &mut [crate::Quaternion<T>]),
+        pub slerp_fast_pairs:
+            fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], T, &mut [crate::Quaternion<T>]),
+        pub slerp_fast_pairs_each:
+            fn(&[crate::Quaternion<T>], &[crate::Quaternion<T>], &[T], &mut [crate::Quaternion<T>]),
         pub to_mat3: fn(&[crate::Quaternion<T>], &mut [crate::Matrix3<T>]),
         pub from_mat3: fn(&[crate::Matrix3<T>], &mut [crate::Quaternion<T>]),
         pub euler_to_quats: fn(crate::EulerSeq, &[[T; 3]], &mut [crate::Quaternion<T>]),
@@ -165,6 +169,8 @@ macro_rules! entry_points {
             $crate::batch::entry_points!(@fn $feat, $l, slerp_pairs_each(a: &[Q], b: &[Q], t: &[$s], o: &mut [Q]));
             $crate::batch::entry_points!(@fn $feat, $l, nlerp_pairs(a: &[Q], b: &[Q], t: $s, o: &mut [Q]));
             $crate::batch::entry_points!(@fn $feat, $l, nlerp_pairs_each(a: &[Q], b: &[Q], t: &[$s], o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, slerp_fast_pairs(a: &[Q], b: &[Q], t: $s, o: &mut [Q]));
+            $crate::batch::entry_points!(@fn $feat, $l, slerp_fast_pairs_each(a: &[Q], b: &[Q], t: &[$s], o: &mut [Q]));
             $crate::batch::entry_points!(@fn $feat, $l, to_mat3(q: &[Q], o: &mut [M]));
             $crate::batch::entry_points!(@fn $feat, $l, from_mat3(m: &[M], o: &mut [Q]));
             $crate::batch::entry_points!(@fn $feat, $l, euler_to_quats(seq: $crate::EulerSeq, a: &[[$s; 3]], o: &mut [Q]));
@@ -177,6 +183,8 @@ macro_rules! entry_points {
                 slerp_pairs_each,
                 nlerp_pairs,
                 nlerp_pairs_each,
+                slerp_fast_pairs,
+                slerp_fast_pairs_each,
                 to_mat3,
                 from_mat3,
                 euler_to_quats,
@@ -210,6 +218,8 @@ macro_rules! scalar_table {
             slerp_pairs_each: scalar::slerp_pairs_each::<$t>,
             nlerp_pairs: scalar::nlerp_pairs::<$t>,
             nlerp_pairs_each: scalar::nlerp_pairs_each::<$t>,
+            slerp_fast_pairs: scalar::slerp_fast_pairs::<$t>,
+            slerp_fast_pairs_each: scalar::slerp_fast_pairs_each::<$t>,
             to_mat3: scalar::to_mat3::<$t>,
             from_mat3: scalar::from_mat3::<$t>,
             euler_to_quats: scalar::euler_to_quats::<$t>,
@@ -578,6 +588,68 @@ impl Batch {
         Ok(())
     }
 
+    /// Writes `a[i].slerp_fast(b[i], t)` to `out[i]`: the trig-free slerp (see
+    /// [`Quaternion::slerp_fast`] for its error bound), t in [0, 1].
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::IDENTITY; 9];
+    /// let b = [Quat::from_rotation_y(1.0); 9];
+    /// let mut out = [Quat::IDENTITY; 9];
+    /// Batch::best().slerp_fast_pairs(&a, &b, 0.5, &mut out).unwrap();
+    /// assert!(out[8].angle_between(Quat::from_rotation_y(0.5)) < 2e-6);
+    /// ```
+    pub fn slerp_fast_pairs<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        t: T,
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("slerp_fast_pairs: end quaternions vs start quaternions", a.len(), b.len())?;
+        check_len("slerp_fast_pairs: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], o: &mut [Quaternion<T>]| (k.slerp_fast_pairs)(
+                a, b, t, o
+            ),
+            [a, b],
+            out
+        );
+        Ok(())
+    }
+
+    /// Writes `a[i].slerp_fast(b[i], t[i])` to `out[i]`.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, Quat};
+    /// let a = [Quat::IDENTITY; 2];
+    /// let b = [Quat::from_rotation_y(1.0); 2];
+    /// let mut out = [Quat::IDENTITY; 2];
+    /// Batch::best().slerp_fast_pairs_each(&a, &b, &[0.25, 0.75], &mut out).unwrap();
+    /// assert!(out[1].angle_between(Quat::from_rotation_y(0.75)) < 2e-6);
+    /// ```
+    pub fn slerp_fast_pairs_each<T: BatchReal>(
+        self,
+        a: &[Quaternion<T>],
+        b: &[Quaternion<T>],
+        t: &[T],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("slerp_fast_pairs_each: end quaternions vs start quaternions", a.len(), b.len())?;
+        check_len("slerp_fast_pairs_each: parameters vs pairs", a.len(), t.len())?;
+        check_len("slerp_fast_pairs_each: output slice vs inputs", a.len(), out.len())?;
+        let k = T::kernels(self.backend);
+        split_run!(
+            |a: &[Quaternion<T>], b: &[Quaternion<T>], t: &[T], o: &mut [Quaternion<T>]| {
+                (k.slerp_fast_pairs_each)(a, b, t, o)
+            },
+            [a, b, t],
+            out
+        );
+        Ok(())
+    }
+
     /// Writes the rotation matrix of each (unit) quaternion, as [`Quaternion::to_mat3`].
     ///
     /// ```
@@ -768,6 +840,40 @@ pub fn nlerp_pairs_each<T: BatchReal>(
     out: &mut [Quaternion<T>],
 ) -> Result<(), Error> {
     Batch::best().nlerp_pairs_each(a, b, t, out)
+}
+
+/// [`Batch::slerp_fast_pairs`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::slerp_fast_pairs(&[Quat::IDENTITY], &[Quat::IDENTITY], 0.3, &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::IDENTITY, 1e-6));
+/// ```
+pub fn slerp_fast_pairs<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: T,
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().slerp_fast_pairs(a, b, t, out)
+}
+
+/// [`Batch::slerp_fast_pairs_each`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::ZERO; 1];
+/// batch::slerp_fast_pairs_each(&[Quat::IDENTITY], &[Quat::IDENTITY], &[0.3], &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::IDENTITY, 1e-6));
+/// ```
+pub fn slerp_fast_pairs_each<T: BatchReal>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: &[T],
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().slerp_fast_pairs_each(a, b, t, out)
 }
 
 /// [`Batch::quats_to_mat3`] on the best backend.

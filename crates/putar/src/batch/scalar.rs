@@ -102,3 +102,27 @@ pub(crate) fn euler_to_quats<T: Real>(seq: EulerSeq, angles: &[[T; 3]], out: &mu
         *o = Quaternion::from_euler(seq, a);
     }
 }
+
+#[inline]
+pub(crate) fn slerp_fast_pairs<T: Real>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: T,
+    out: &mut [Quaternion<T>],
+) {
+    for ((o, &x), &y) in out.iter_mut().zip(a).zip(b) {
+        *o = x.slerp_fast(y, t);
+    }
+}
+
+#[inline]
+pub(crate) fn slerp_fast_pairs_each<T: Real>(
+    a: &[Quaternion<T>],
+    b: &[Quaternion<T>],
+    t: &[T],
+    out: &mut [Quaternion<T>],
+) {
+    for (((o, &x), &y), &s) in out.iter_mut().zip(a).zip(b).zip(t) {
+        *o = x.slerp_fast(y, s);
+    }
+}
