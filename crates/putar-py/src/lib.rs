@@ -541,8 +541,8 @@ fn mean<'py>(py: Python<'py>, quats: Arr<'py>, weights: Arr<'py>) -> PyResult<Ou
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
             let qs: Vec<DQuat> = (0..m).map(|j| quat_at(q, i * m + j)).collect();
-            match putar::markley_mean(&qs, Some(&w[i * m..(i + 1) * m])) {
-                Ok(r) => put_quat(o, r),
+            match DQuat::try_weighted_mean(&qs, &w[i * m..(i + 1) * m]) {
+                Ok(r) => put_quat(o, r.canonical()),
                 Err(e) => {
                     *err.lock().unwrap_or_else(|p| p.into_inner()) = Some(e.to_string());
                     put_quat(o, DQuat::NAN)

@@ -63,7 +63,7 @@ mod vec3;
 pub use convention::{Frame, FrameChange, Handedness, SignedAxis};
 pub use error::Error;
 pub use euler::{Axis, EulerSeq};
-pub use fit::{align_vectors, markley_mean, Alignment};
+pub use fit::{align_vectors, Alignment};
 pub use groups::RotationGroup;
 pub use interp::{catmull_rom, cubic_bspline};
 pub use mat3::{Matrix3, Matrix4};
