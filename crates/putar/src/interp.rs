@@ -301,33 +301,36 @@ pub(crate) const FAST_BETA: [f64; 4] =
 /// Proportional to sin(tθ)/sin θ (the common factor drops out when normalizing):
 /// t·(1 + u k₁(1 + u k₂(1 + u k₃(1 + u k₄)))), u = cos θ − 1, k_i = α_i t² − β_i.
 #[inline(always)]
-fn fast_weight<T: Real>(t: T, u: T) -> T {
+fn fast_weight<T: Real>(t: T, u: T, u2: T, u3: T, u4: T) -> T {
+    // Expanded as t·(1 + u p₁ + u² p₂ + u³ p₃ + u⁴ p₄), p_i = k₁…k_i, so that the k_i and the
+    // powers of u are computed independently (a shorter dependency chain than Horner's).
     let t2 = t * t;
-    let c = |i: usize| (T::from_f64(FAST_ALPHA[i]), T::from_f64(FAST_BETA[i]));
-    let (a3, b3) = c(3);
-    let (a2, b2) = c(2);
-    let (a1, b1) = c(1);
-    let (a0, b0) = c(0);
-    let mut r = T::ONE + u * (a3 * t2 - b3);
-    r = T::ONE + u * (a2 * t2 - b2) * r;
-    r = T::ONE + u * (a1 * t2 - b1) * r;
-    r = T::ONE + u * (a0 * t2 - b0) * r;
-    t * r
+    let k = |i: usize| T::from_f64(FAST_ALPHA[i]) * t2 - T::from_f64(FAST_BETA[i]);
+    let (k1, k2, k3, k4) = (k(0), k(1), k(2), k(3));
+    let p2 = k1 * k2;
+    let p4 = p2 * (k3 * k4);
+    let p3 = p2 * k3;
+    t * ((T::ONE + u * k1) + (u2 * p2 + u3 * p3) + u4 * p4)
 }
 
 impl<T: Real> Quaternion<T> {
     /// Slerp without trigonometry: the weights come from a fitted polynomial in t² and cos θ
-    /// (a nested product form, about 30 multiply-adds for both weights, then one
-    /// normalization; no branches, the shortest-path sign is a `copysign`). The polynomial
+    /// (four fitted factors per weight, about 35 multiply-adds in all, then one scalar square
+    /// root and division; no branches, the shortest-path sign is a `copysign`). The polynomial
     /// fixes the ratio of the two weights — where on the arc the result lies — and the
     /// normalization its length. Shortest path like [`Quaternion::slerp`].
     ///
     /// **Accuracy (measured):** the rotation-angle error against an exact f64 slerp is at most
-    /// **1.3e-6 rad in f64 and 1.5e-6 rad in f32** over all pairs of unit quaternions and all
+    /// **1.3e-6 rad in f64 and 1.6e-6 rad in f32** over all pairs of unit quaternions and all
     /// t in [0, 1], the input rotation angle swept densely over [0, π] (test
-    /// `tests/fast_slerp.rs` asserts ≤ 1.5e-6 and ≤ 1.6e-6 rad). The result is unit to
+    /// `tests/fast_slerp.rs` asserts ≤ 1.5e-6 and ≤ 2e-6 rad). The result is unit to
     /// rounding. t = 0 and t = 1 are not reproduced bit-exactly (within the same bound). Outside
-    /// [0, 1] it is not an extrapolation; clamp `t` first. Precondition: unit inputs.
+    /// [0, 1] it is not an extrapolation; clamp `t` first. Precondition: unit inputs (the
+    /// normalization assumes them).
+    ///
+    /// Speed (rough, on a loaded 2-core machine, best of 7 runs over 4096 pairs): about 15 ns
+    /// against 45–58 ns for [`Quaternion::slerp`], a ratio of about 0.3; `make bench` has the
+    /// real numbers.
     ///
     /// ```
     /// use putar::DQuat;
@@ -340,10 +343,13 @@ impl<T: Real> Quaternion<T> {
         let d = self.dot(end);
         let x = d.abs();
         let u = x - T::ONE;
-        let wa = fast_weight(T::ONE - t, u);
-        let wb = fast_weight(t, u).copysign(d);
-        let q = self * wa + end * wb;
-        // The fit pins the ratio of the weights (the direction on the arc), not their scale.
-        q * (T::ONE / q.length_squared().sqrt())
+        let u2 = u * u;
+        let (u3, u4) = (u2 * u, u2 * u2);
+        let wa = fast_weight(T::ONE - t, u, u2, u3, u4);
+        let wb = fast_weight(t, u, u2, u3, u4);
+        // The fit pins the ratio of the weights (the direction on the arc), not their scale:
+        // normalize with |wa a + wb b|² = wa² + wb² + 2 wa wb |a·b| (unit a, b), on scalars.
+        let inv = T::ONE / (wa * wa + wb * wb + T::TWO * wa * wb * x).sqrt();
+        self * (wa * inv) + end * (wb * inv).copysign(d)
     }
 }

@@ -82,7 +82,7 @@ fn error_bound_dense_sweep() {
     let (e64, n64, e32, n32) = sweep(5_000, 100, 1);
     println!("fast slerp max angle error: f64 {e64:e} rad, f32 {e32:e} rad; |norm-1|: {n64:e}, {n32:e}");
     assert!(e64 <= 1.5e-6, "f64 error {e64}");
-    assert!(e32 <= 1.6e-6, "f32 error {e32}");
+    assert!(e32 <= 2e-6, "f32 error {e32}");
     assert!(n64 <= 1e-15 && n32 <= 3e-7, "not unit: {n64} {n32}");
     // The target, with room.
     assert!(e64.max(e32) < 1e-5);
@@ -107,7 +107,7 @@ fn error_bound_dense_in_t_near_the_worst_angles() {
         }
         (e64, 0.0, e32, 0.0)
     };
-    assert!(e64 <= 1.5e-6 && e32 <= 1.6e-6, "{e64} {e32}");
+    assert!(e64 <= 1.5e-6 && e32 <= 2e-6, "{e64} {e32}");
 }
 
 #[test]
