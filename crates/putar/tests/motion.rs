@@ -194,6 +194,19 @@ fn smooth_damp_is_frame_rate_independent_and_critically_damped() {
             assert!((*v - results[0].1).length() < 1e-5);
         }
     }
+    // f32: the 30 / 60 / 144 Hz runs agree within the 1e-4 rad.
+    let (s32, t32) = (Quat::from_rotation_x(0.4), Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 2.5));
+    let run = |n: usize| {
+        let (mut q, mut v) = (s32, Vec3::ZERO);
+        for _ in 0..n {
+            q = smooth_damp(q, t32, &mut v, 0.3, 1.0 / n as f32);
+        }
+        q
+    };
+    let one = run(1);
+    for n in [30, 60, 144] {
+        assert!(run(n).angle_between(one) < 1e-4, "{n} Hz: {}", run(n).angle_between(one));
+    }
     // From rest: no overshoot, and the angle follows θ0 (1 + ω0 t) e^(−ω0 t) exactly.
     let target = DQuat::from_axis_angle(DVec3::new(1.0, 1.0, 0.0).normalize(), 2.0);
     let (mut q, mut v) = (DQuat::IDENTITY, DVec3::ZERO);
