@@ -4,6 +4,7 @@
 //!
 //! Run with `make demo` or `cargo run --release -p putar --example tour`.
 
+use putar::camera::ThirdPersonCamera;
 use putar::{DMat3, DQuat, DVec3, Quat, Vec3};
 use std::f64::consts::FRAC_PI_2;
 
@@ -256,43 +257,126 @@ fn main() {
     println!("  Quaternion.identity                    = {}", Quat::IDENTITY);
 
     section("Slerp camera sweep (the paper's third-person camera, figure 3.1's red line)");
-    let target = DVec3::new(0.0, 1.0, 0.0);
+    // putar::camera::ThirdPersonCamera orbits the character at a fixed distance and swings,
+    // frame-rate independently, along the slerp arc to look at one marker, then another.
+    let character = DVec3::new(0.0, 1.0, 0.0);
     let distance = 5.0;
-    // Orientations: yaw about +Y, then pitch down about the camera's x axis.
-    let orient = |yaw: f64, pitch: f64| DQuat::from_rotation_y(yaw) * DQuat::from_rotation_x(pitch);
-    let start = orient(0.0, 0.35);
-    let end = orient(150f64.to_radians(), 0.8);
-    // The camera looks along its +Z at the target, so it sits at target − forward·distance.
-    let position = |q: DQuat| target - (q * DVec3::Z) * distance;
-    let (p0, p1) = (position(start), position(end));
+    let markers = [("marker A", DVec3::new(6.0, 0.0, -4.0)), ("marker B", DVec3::new(-5.0, 3.0, 2.0))];
+    let mut camera = ThirdPersonCamera::new(character, distance);
+    camera.set_yaw_pitch(0.0, -0.35);
+    camera.snap();
     println!(
-        "  target {}, distance {distance}, start yaw 0° pitch 20°, end yaw 150° pitch 46°",
-        vec_str(target)
+        "  character at {}, orbit distance {distance}, half-life {} s, stepped at 60 Hz",
+        vec_str(character),
+        camera.half_life()
     );
-    println!(
-        "  {:>5}  {:>30}  {:>28}  {:>8}  {:>8}  {:>10}",
-        "t", "orientation (slerp)", "camera position", "|p−c|", "angle°", "lerp |p−c|"
-    );
-    let total = start.angle_between(end);
-    for n in 0..=10 {
-        let t = n as f64 / 10.0;
-        let q = start.slerp(end, t);
-        let pos = position(q);
-        let chord = p0.lerp(p1, t);
+    let mut svg_arcs = Vec::new();
+    for (name, point) in markers {
+        camera.look_at(point);
+        let total = camera.orientation().angle_between(camera.desired_orientation());
+        println!("  look at {name} {}: swing of {:.2}°", vec_str(point), total.to_degrees());
         println!(
-            "  {t:>5.2}  {:>30}  {:>28}  {:>8.4}  {:>8.2}  {:>10.4}  (t·total {:.2}°)",
-            format!("{q:.3}"),
-            vec_str(pos),
-            (pos - target).length(),
-            start.angle_between(q).to_degrees(),
-            (chord - target).length(),
-            (t * total).to_degrees()
+            "  {:>6}  {:>32}  {:>28}  {:>8}  {:>10}",
+            "time s", "orientation", "camera position", "|p−c|", "to go °"
         );
+        let arc = camera.arc_positions(48);
+        let naive = camera.euler_arc_positions(48);
+        let mut trail = vec![camera.position()];
+        for frame in 0..=60 {
+            if frame % 6 == 0 {
+                let q = camera.orientation();
+                let pos = camera.position();
+                println!(
+                    "  {:>6.2}  {:>32}  {:>28}  {:>8.4}  {:>10.3}",
+                    frame as f64 / 60.0,
+                    format!("{q:.4}"),
+                    vec_str(pos),
+                    (pos - character).length(),
+                    q.angle_between(camera.desired_orientation()).to_degrees()
+                );
+            }
+            camera.update(1.0 / 60.0);
+            trail.push(camera.position());
+        }
+        svg_arcs.push((name, point, arc, naive, trail));
     }
-    println!("  slerp keeps the camera on the sphere of radius {distance} at constant angular speed;");
     println!(
-        "  lerping positions instead cuts the chord (last column) and the camera dips towards the target."
+        "  the camera stays on the sphere of radius {distance} (|p−c| column) and follows the slerp arc;"
     );
+    let svg_path = write_camera_svg(character, &svg_arcs);
+    match svg_path {
+        Ok(path) => {
+            println!("  the arcs are drawn in {path} (top view: red slerp arc, cyan naive Euler path)")
+        }
+        Err(e) => println!("  could not write the SVG picture: {e}"),
+    }
     println!();
     println!("Errata: docs/errata.md. Tests: crates/putar/tests/paper.rs asserts every line above.");
+}
+
+type SwingPicture = (&'static str, DVec3, Vec<DVec3>, Vec<DVec3>, Vec<DVec3>);
+
+/// Draws the swings seen from above (x right, z down the page), like the paper's figure 3.1:
+/// the slerp arc in red, the naive Euler path in cyan, the frames the camera actually took as
+/// dots. Returns the file written under the Cargo target directory.
+fn write_camera_svg(character: DVec3, swings: &[SwingPicture]) -> std::io::Result<String> {
+    use std::fmt::Write as _;
+    let (size, scale) = (560.0, 30.0);
+    let to_px =
+        |p: DVec3| (size / 2.0 + (p.x - character.x) * scale, size / 2.0 + (p.z - character.z) * scale);
+    let polyline = |pts: &[DVec3]| {
+        pts.iter().map(|&p| to_px(p)).map(|(x, y)| format!("{x:.1},{y:.1}")).collect::<Vec<_>>().join(" ")
+    };
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{size}" height="{size}" viewBox="0 0 {size} {size}">"#
+    );
+    let _ = writeln!(svg, r##"<rect width="100%" height="100%" fill="#1b1e24"/>"##);
+    let _ = writeln!(
+        svg,
+        r##"<text x="10" y="20" fill="#ddd" font-family="monospace" font-size="13">top view: slerp arc (red), naive Euler (cyan), frames (dots)</text>"##
+    );
+    let (cx, cy) = to_px(character);
+    let _ = writeln!(
+        svg,
+        r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="{:.1}" fill="none" stroke="#444"/>"##,
+        5.0 * scale
+    );
+    let _ = writeln!(
+        svg,
+        r##"<rect x="{:.1}" y="{:.1}" width="10" height="10" fill="#5a9"/>"##,
+        cx - 5.0,
+        cy - 5.0
+    );
+    for (name, point, arc, naive, trail) in swings {
+        let _ = writeln!(
+            svg,
+            r##"<polyline points="{}" fill="none" stroke="#36c5f0" stroke-width="2" stroke-dasharray="5 4"/>"##,
+            polyline(naive)
+        );
+        let _ = writeln!(
+            svg,
+            r##"<polyline points="{}" fill="none" stroke="#e33" stroke-width="2.5"/>"##,
+            polyline(arc)
+        );
+        for &p in trail.iter().step_by(3) {
+            let (x, y) = to_px(p);
+            let _ = writeln!(svg, r##"<circle cx="{x:.1}" cy="{y:.1}" r="2" fill="#fff"/>"##);
+        }
+        let (mx, my) = to_px(*point);
+        let _ = writeln!(svg, r##"<path d="M{mx:.1},{:.1} l7,7 l-7,7 l-7,-7 z" fill="#f90"/>"##, my - 7.0);
+        let _ = writeln!(
+            svg,
+            r##"<text x="{:.1}" y="{my:.1}" fill="#f90" font-family="monospace" font-size="12">{name}</text>"##,
+            mx + 10.0
+        );
+    }
+    svg.push_str("</svg>\n");
+    let dir = std::path::PathBuf::from(std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()))
+        .join("tour");
+    std::fs::create_dir_all(&dir)?;
+    let path = dir.join("camera-arc.svg");
+    std::fs::write(&path, svg)?;
+    Ok(path.display().to_string())
 }
