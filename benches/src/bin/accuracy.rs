@@ -237,7 +237,7 @@ fn main() {
         .collect();
     rows.push(Row {
         op: "rotate vector".into(),
-        set: "tiny/180°/near-180° rotations, |v| 1e-20…1e20",
+        set: "tiny/180°/near-180° rotations, ‖v‖ 1e-20…1e20",
         metric: "relative",
         libs: measure(&adv, &rot),
     });
@@ -267,7 +267,7 @@ fn main() {
     let nonunit: Vec<DQuat> = qa.iter().map(|q| r32(*q * rng.range(0.1, 10.0))).collect();
     rows.push(Row {
         op: "inverse".into(),
-        set: "random, |q| 0.1…10",
+        set: "random, ‖q‖ 0.1…10",
         metric: "relative",
         libs: measure(&nonunit, &inv),
     });
@@ -275,7 +275,7 @@ fn main() {
         (0..m).map(|_| r32(rng.unit_quat() * 1e15_f64.powf(rng.range(-1.0, 1.0)))).collect();
     rows.push(Row {
         op: "inverse".into(),
-        set: "|q| 1e-15…1e15",
+        set: "‖q‖ 1e-15…1e15",
         metric: "relative",
         libs: measure(&extreme, &inv),
     });
@@ -300,13 +300,13 @@ fn main() {
     };
     rows.push(Row {
         op: "normalize".into(),
-        set: "random, |q| 0.1…10",
+        set: "random, ‖q‖ 0.1…10",
         metric: "relative",
         libs: measure(&nonunit, &nrm),
     });
     rows.push(Row {
         op: "normalize".into(),
-        set: "|q| 1e-15…1e15",
+        set: "‖q‖ 1e-15…1e15",
         metric: "relative",
         libs: measure(&extreme, &nrm),
     });
