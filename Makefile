@@ -28,7 +28,7 @@ demo-tour:
 test: deps $(TEST_TARGETS)
 
 test-rust:
-	$(CARGO) test --workspace --all-features
+	$(CARGO) test --workspace --all-features --release
 	$(CARGO) build -p putar --no-default-features --features libm
 
 ## Benchmarks against the peers; regenerates docs/benchmarks.md.

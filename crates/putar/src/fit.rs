@@ -348,7 +348,6 @@ mod tests {
     }
 }
 
-
 #[cfg(test)]
 mod svd_tests {
     use super::*;
