@@ -122,8 +122,19 @@ impl<T: Real> Quaternion<T> {
     /// ```
     pub fn to_axis_angle(self) -> (Vector3<T>, T) {
         let q = if self.w < T::ZERO { -self } else { self };
-        // Axis and angle do not depend on the norm: scale the largest component to 1 so that
-        // subnormal or huge quaternions keep all their digits.
+        let v = q.xyz();
+        let n2 = v.length_squared();
+        if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
+            let n = n2.sqrt();
+            return (v * (T::ONE / n), T::TWO * n.atan2(q.w));
+        }
+        Self::to_axis_angle_rescaled(q)
+    }
+
+    /// Axis and angle do not depend on the norm: scale the largest component to 1 so that
+    /// subnormal or huge quaternions keep all their digits (rare path).
+    #[cold]
+    fn to_axis_angle_rescaled(q: Self) -> (Vector3<T>, T) {
         let m = q.max_abs();
         let q = if m > T::ZERO && m.is_finite() { q / m } else { q };
         let v = q.xyz();

@@ -158,12 +158,34 @@ impl<T: Real> Quaternion<T> {
 
     #[inline(always)]
     fn from_to_scaled(from: Vector3<T>, to: Vector3<T>, nn: T) -> Self {
+        if core::mem::size_of::<T>() == 4 {
+            return Self::from_to_wide(from, to);
+        }
         let d = from.dot(to);
         if d >= T::ZERO {
             Self::from_scalar_vector(nn + d, from.cross(to)).normalize()
         } else {
             Self::from_to_obtuse(from, to, d, nn)
         }
+    }
+
+    /// f32: everything in f64, where the cross product of f32 inputs is exact to one rounding.
+    /// Both scalar-part formulas are computed and one is selected, so random inputs cost no
+    /// branch mispredictions.
+    #[inline(always)]
+    fn from_to_wide(from: Vector3<T>, to: Vector3<T>) -> Self {
+        let (a, b) = (from.cast::<f64>(), to.cast::<f64>());
+        let c = a.cross(b);
+        let d = a.dot(b);
+        let c2 = c.length_squared();
+        let nn = (a.length_squared() * b.length_squared()).sqrt();
+        // Lagrange: |a|²|b|² − (a·b)² = |a×b|², so |a||b| + a·b = |a×b|² / (|a||b| − a·b).
+        let w = if d >= 0.0 { nn + d } else { c2 / (nn - d) };
+        if c2 == 0.0 && d < 0.0 {
+            return Self::pure(from.any_orthonormal());
+        }
+        let inv = 1.0 / (c2 + w * w).sqrt();
+        Quaternion::from_scalar_vector(w * inv, c * inv).cast::<T>()
     }
 
     #[inline(never)]

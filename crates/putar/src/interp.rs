@@ -70,15 +70,25 @@ impl<T: Real> Quaternion<T> {
 
     #[inline(always)]
     fn slerp_unflipped(self, end: Self, d: T, t: T) -> Self {
+        // The ends are returned as given, bit for bit (the weights below hit 1 and 0 only to
+        // rounding once sin θ comes from d).
+        if t == T::ZERO {
+            return self;
+        }
+        if t == T::ONE {
+            return end;
+        }
         if d > T::ONE - T::EPSILON {
             // θ below √(2ε): sin θ has no digits left, but the chord is within ε/4 of the arc,
             // so plain weights (1 − t, t) are already unit to rounding and hit both ends exactly.
             return self * (T::ONE - t) + end * t;
         }
         let theta = d.acos();
-        let s = theta.sin();
-        let wa = ((T::ONE - t) * theta).sin() / s;
-        let wb = (t * theta).sin() / s;
+        // sin θ from d directly: (1 − d) is exact for d ≥ ½ (Sterbenz), and any error in d moves
+        // θ and sin θ consistently, so the weights stay those of one great arc (one sin saved).
+        let inv_s = T::ONE / ((T::ONE - d) * (T::ONE + d)).sqrt();
+        let wa = ((T::ONE - t) * theta).sin() * inv_s;
+        let wb = (t * theta).sin() * inv_s;
         self * wa + end * wb
     }
 }
