@@ -56,6 +56,7 @@ mod mrp;
 mod quat;
 mod real;
 mod rotation_spline;
+mod simd;
 mod sym4;
 pub mod track;
 mod vec3;

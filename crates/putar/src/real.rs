@@ -130,6 +130,14 @@ pub trait Real:
     fn to_f32(self) -> f32 {
         self.to_f64() as f32
     }
+    /// The Hamilton product of two quaternions in `[x, y, z, w]` order. The scalar formula is
+    /// the reference; `f32` on x86-64 uses SSE with the same operations in the same order, so
+    /// the result is bit for bit the same.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
+        crate::quat::hamilton_product_scalar(a, b)
+    }
 }
 
 macro_rules! impl_real {
@@ -261,6 +269,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn min(self, other: Self) -> Self {
                 <$t>::min(self, other)
+            }
+            #[inline(always)]
+            fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
+                <$t as crate::simd::SingleOps>::hamilton_product(a, b)
             }
         }
     };
