@@ -141,6 +141,10 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
+        if core::mem::size_of::<T>() == 4 {
+            // f32 input squared twice still fits f64's range: no rescaling needed.
+            return Self::from_to_wide(from, to);
+        }
         let nn2 = from.length_squared() * to.length_squared();
         if !(nn2 > T::TINY_SQUARED && nn2 < T::HUGE_SQUARED) {
             // |from||to| so large or small that the squares overflow or underflow (or zero/NaN
@@ -158,9 +162,6 @@ impl<T: Real> Quaternion<T> {
 
     #[inline(always)]
     fn from_to_scaled(from: Vector3<T>, to: Vector3<T>, nn: T) -> Self {
-        if core::mem::size_of::<T>() == 4 {
-            return Self::from_to_wide(from, to);
-        }
         let d = from.dot(to);
         if d >= T::ZERO {
             Self::from_scalar_vector(nn + d, from.cross(to)).normalize()
@@ -182,10 +183,16 @@ impl<T: Real> Quaternion<T> {
         // Lagrange: |a|²|b|² − (a·b)² = |a×b|², so |a||b| + a·b = |a×b|² / (|a||b| − a·b).
         let w = if d >= 0.0 { nn + d } else { c2 / (nn - d) };
         if c2 == 0.0 && d < 0.0 {
-            return Self::pure(from.any_orthonormal());
+            return Self::half_turn_about_perpendicular(from);
         }
         let inv = 1.0 / (c2 + w * w).sqrt();
         Quaternion::from_scalar_vector(w * inv, c * inv).cast::<T>()
+    }
+
+    /// Exactly opposite vectors: any perpendicular axis works; this one is deterministic.
+    #[cold]
+    fn half_turn_about_perpendicular(from: Vector3<T>) -> Self {
+        Self::pure(from.any_orthonormal())
     }
 
     #[inline(never)]
@@ -193,8 +200,7 @@ impl<T: Real> Quaternion<T> {
         let c = accurate_cross(from, to);
         let c2 = c.length_squared();
         if c2 == T::ZERO {
-            // Exactly opposite: any perpendicular axis works; this one is deterministic.
-            return Self::pure(from.any_orthonormal());
+            return Self::half_turn_about_perpendicular(from);
         }
         // Lagrange: |a|²|b|² − (a·b)² = |a×b|², so |a||b| + a·b = |a×b|² / (|a||b| − a·b).
         Self::from_scalar_vector(c2 / (nn - d), c).normalize()
