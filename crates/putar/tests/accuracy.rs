@@ -17,18 +17,10 @@ use std::f64::consts::{FRAC_1_SQRT_2, PI, TAU};
 
 const RANDOM_CASES: usize = 1_000_000;
 
-struct Rng(u64);
+mod common;
+use common::Rng;
+
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
     /// Shoemake's uniform random unit quaternion.
     fn quat(&mut self) -> Quaternion<f64> {
         let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());

@@ -34,19 +34,10 @@ fn angle_f64<T: Real>(q: Quaternion<T>, r: Quaternion<T>) -> f64 {
     2.0 * rel.xyz().length().atan2(rel.w.abs())
 }
 
-/// Small deterministic generator (SplitMix64) so the sweeps are reproducible.
-struct Rng(u64);
+mod common;
+use common::Rng;
+
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
     fn unit_vec(&mut self) -> Vector3<f64> {
         let z = 2.0 * self.uniform() - 1.0;
         let phi = 2.0 * PI * self.uniform();

@@ -13,18 +13,12 @@ use putar::{Error, EulerSeq, Matrix3, Quaternion, Real, Vector3};
 const LENGTHS: [usize; 7] = [0, 1, 7, 8, 9, 1023, 1024];
 const OFFSETS: [usize; 4] = [0, 1, 2, 3];
 
-/// splitmix64: deterministic, seedable inputs.
-struct Rng(u64);
+mod common;
+use common::Rng;
+
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
     /// Uniform in [−1, 1).
-    fn uniform(&mut self) -> f64 {
+    fn signed_unit(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     }
     fn normal(&mut self) -> f64 {
@@ -39,7 +33,8 @@ impl Rng {
         q.cast()
     }
     fn vec3<T: Real>(&mut self, scale: f64) -> Vector3<T> {
-        Vector3::new(self.uniform() * scale, self.uniform() * scale, self.uniform() * scale).cast()
+        Vector3::new(self.signed_unit() * scale, self.signed_unit() * scale, self.signed_unit() * scale)
+            .cast()
     }
 }
 
@@ -214,7 +209,7 @@ fn params<T: Real>(rng: &mut Rng, n: usize, adversarial: bool) -> Vec<T> {
     (0..n)
         .map(|i| {
             let t = if !adversarial {
-                (rng.uniform() + 1.0) / 2.0
+                (rng.signed_unit() + 1.0) / 2.0
             } else {
                 match (i % 24, i % 8) {
                     // With a random partner (i % 6 == 5 in `partners`) t θ is far beyond the
@@ -226,7 +221,7 @@ fn params<T: Real>(rng: &mut Rng, n: usize, adversarial: bool) -> Vec<T> {
                     (_, 3) => 2.0,
                     (_, 4) => 3.0,
                     (_, 5) => 0.5,
-                    _ => (rng.uniform() + 1.0) / 2.0,
+                    _ => (rng.signed_unit() + 1.0) / 2.0,
                 }
             };
             T::from_f64(t)
@@ -485,12 +480,12 @@ macro_rules! batch_tests {
                                 .map(|i| {
                                     if i % 5 == 0 {
                                         // Gimbal lock of the Tait–Bryan sequences; 0 and π of proper ones.
-                                        [rng.uniform() as T * 3.0, std::f64::consts::FRAC_PI_2 as T, 0.0]
+                                        [rng.signed_unit() as T * 3.0, std::f64::consts::FRAC_PI_2 as T, 0.0]
                                     } else {
                                         [
-                                            rng.uniform() as T * 7.0,
-                                            rng.uniform() as T * 4.0,
-                                            rng.uniform() as T * 7.0,
+                                            rng.signed_unit() as T * 7.0,
+                                            rng.signed_unit() as T * 4.0,
+                                            rng.signed_unit() as T * 7.0,
                                         ]
                                     }
                                 })

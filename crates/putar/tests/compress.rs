@@ -5,18 +5,10 @@
 use putar::{DQuat, Quat};
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
-struct Rng(u64);
+mod common;
+use common::Rng;
+
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
     fn quat(&mut self) -> DQuat {
         let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
         let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());

@@ -4,20 +4,11 @@
 use putar::{Axis, DQuat, Error, EulerSeq, Quat};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// SplitMix64: a small deterministic generator so the random tests are reproducible.
-struct Rng(u64);
+mod common;
+use common::Rng;
+
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
     /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
     fn quat(&mut self) -> DQuat {
         loop {
             let q = DQuat::from_xyzw(

@@ -5,21 +5,10 @@ use putar::motion::{damp, damp_factor, smooth_damp};
 use putar::{DQuat, DVec3, Quat, Vec3};
 use std::f64::consts::PI;
 
-struct Rng(u64);
+mod common;
+use common::Rng;
+
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.uniform()
-    }
     fn vec(&mut self, r: f64) -> DVec3 {
         DVec3::new(self.range(-r, r), self.range(-r, r), self.range(-r, r))
     }
