@@ -3,14 +3,11 @@
 
 use crate::{Error, Matrix3, Quaternion, Real, Vector3};
 
-/// a·b − c·d with one rounding instead of three, so the cross product of nearly parallel
-/// vectors keeps its digits (f32: exact products in f64; f64: Dekker's two-product).
+/// a·b − c·d with one rounding instead of three (Dekker's two-product in f64), so the cross
+/// product of nearly parallel vectors keeps its digits. Only the f64 obtuse from-to path needs
+/// it: f32 input takes `from_to_wide`, where f64 products of f32 values are already exact.
 #[inline]
 fn diff_of_products<T: Real>(a: T, b: T, c: T, d: T) -> T {
-    if core::mem::size_of::<T>() == 4 {
-        let (a, b, c, d) = (a.to_f64(), b.to_f64(), c.to_f64(), d.to_f64());
-        return T::from_f64(a * b - c * d);
-    }
     let (p1, e1) = two_product(a.to_f64(), b.to_f64());
     let (p2, e2) = two_product(c.to_f64(), d.to_f64());
     T::from_f64((p1 - p2) + (e1 - e2))
