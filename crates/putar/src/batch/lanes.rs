@@ -7,7 +7,10 @@
 //! (fewer than `N` elements) to the scalar reference kernel, so every length is handled.
 
 use super::scalar;
-use crate::{EulerSeq, Matrix3, Quaternion, Real, Vector3};
+use crate::{Matrix3, Quaternion, Real, Vector3};
+
+// The Euler kernels live in `euler.rs`; re-exported for the backends' kernel tables.
+pub(crate) use super::euler::euler_to_quats;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 /// Polynomial coefficients per precision, for the vector sine and arc sine of slerp.
@@ -625,34 +628,4 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
         L::store_quat([pick(a, h, d, e), pick(b, d, h, f), pick(c, e, f, h), pick(h, a, b, c)], o);
     }
     scalar::from_mat3(cm.remainder(), co.into_remainder());
-}
-
-#[inline(always)]
-pub(crate) fn euler_to_quats<L: Lanes>(seq: EulerSeq, angles: &[[L::S; 3]], out: &mut [Quaternion<L::S>]) {
-    let axes = seq.axes();
-    // Factors left to right: intrinsic a b c; extrinsic c b a (as `Quaternion::from_euler`).
-    let order = if seq.is_intrinsic() { [0, 1, 2] } else { [2, 1, 0] };
-    let zero = L::splat(L::S::ZERO);
-    let half = L::splat(L::S::HALF);
-    let v = super::flat::arrays_as_vec3s(angles);
-    let mut ca = v.chunks_exact(L::N);
-    let mut cr = angles.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for ((i, raw), o) in (&mut ca).zip(&mut cr).zip(&mut co) {
-        let a = L::load_vec3(i);
-        let mut big = zero;
-        let factors = order.map(|k| {
-            let (s, c, b) = sin_cos(a[k] * half);
-            big = big.or(b);
-            let mut q = [zero, zero, zero, c];
-            q[axes[k].index()] = s;
-            q
-        });
-        if L::any(big) {
-            scalar::euler_to_quats(seq, raw, o);
-            continue;
-        }
-        L::store_quat(mul_lanes(mul_lanes(factors[0], factors[1]), factors[2]), o);
-    }
-    scalar::euler_to_quats(seq, cr.remainder(), co.into_remainder());
 }

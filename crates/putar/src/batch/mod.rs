@@ -30,6 +30,7 @@
 
 use crate::{Error, EulerSeq, Matrix3, Quaternion, Real, Vector3};
 
+mod euler;
 mod flat;
 mod lanes;
 mod scalar;
@@ -239,7 +240,7 @@ static SCALAR_F64: Kernels<f64> = scalar_table!(f64);
 /// rotate_all(putar::DQuat::IDENTITY, &mut v);
 /// assert_eq!(v[0], putar::DVec3::X);
 /// ```
-pub trait BatchReal: Real + private::Sealed {
+pub trait BatchReal: Real + private::Sealed + euler::EulerKernels {
     #[doc(hidden)]
     fn kernels(backend: Backend) -> &'static Kernels<Self>;
 }
@@ -712,6 +713,30 @@ impl Batch {
         split_run!(|a: &[[T; 3]], o: &mut [Quaternion<T>]| (k.euler_to_quats)(seq, a, o), [angles], out);
         Ok(())
     }
+
+    /// Writes `q[i].to_euler(seq).0` to `out[i]` and returns how many of the quaternions were
+    /// in gimbal lock (`to_euler(seq).1`): quaternions to Euler angles (radians, in the order
+    /// of the sequence's letters), with [`Quaternion::to_euler`]'s ranges, lock convention
+    /// (third angle 0) and NaN handling. The SIMD paths agree with the scalar one within 1e-15
+    /// rad (f64) / 1e-6 rad (f32) and take the same lock decisions.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, DQuat, EulerSeq};
+    /// let q = [DQuat::from_euler(EulerSeq::ZXZ, [0.4, 1.2, -2.0]); 9];
+    /// let mut angles = [[0.0; 3]; 9];
+    /// let locked = Batch::best().quats_to_euler(EulerSeq::ZXZ, &q, &mut angles).unwrap();
+    /// assert_eq!(locked, 0);
+    /// assert!((angles[8][0] - 0.4).abs() < 1e-15 && (angles[8][2] + 2.0).abs() < 1e-15);
+    /// ```
+    pub fn quats_to_euler<T: BatchReal>(
+        self,
+        seq: EulerSeq,
+        q: &[Quaternion<T>],
+        out: &mut [[T; 3]],
+    ) -> Result<usize, Error> {
+        check_len("quats_to_euler: output angle triples vs quaternions", q.len(), out.len())?;
+        Ok(euler::run_quats_to_euler(self.backend, seq, q, out))
+    }
 }
 
 /// [`Batch::rotate_vectors`] on the best backend.
@@ -914,6 +939,22 @@ pub fn euler_to_quats<T: BatchReal>(
     out: &mut [Quaternion<T>],
 ) -> Result<(), Error> {
     Batch::best().euler_to_quats(seq, angles, out)
+}
+
+/// [`Batch::quats_to_euler`] on the best backend.
+///
+/// ```
+/// use putar::{batch, EulerSeq, Quat};
+/// let mut angles = [[1.0f32; 3]; 1];
+/// assert_eq!(batch::quats_to_euler(EulerSeq::XYZ, &[Quat::IDENTITY], &mut angles).unwrap(), 0);
+/// assert_eq!(angles[0], [0.0; 3]);
+/// ```
+pub fn quats_to_euler<T: BatchReal>(
+    seq: EulerSeq,
+    q: &[Quaternion<T>],
+    out: &mut [[T; 3]],
+) -> Result<usize, Error> {
+    Batch::best().quats_to_euler(seq, q, out)
 }
 
 #[cfg(test)]
