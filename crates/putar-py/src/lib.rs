@@ -11,6 +11,7 @@
 
 use numpy::ndarray::IxDyn;
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use putar::batch::Batch;
 use putar::{DMat3, DQuat, DVec3, EulerSeq};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -72,6 +73,42 @@ where
             s.spawn(move || run(c * per, chunk));
         }
     });
+}
+
+/// Runs `f(inputs, outputs)` on matching pieces of the items (`I` input and `O` output values
+/// per item), one piece per thread for large batches; returns the results in order.
+fn for_each_chunk<const I: usize, const O: usize, R, F>(inp: &[f64], out: &mut [f64], f: F) -> Vec<R>
+where
+    F: Fn(&[f64], &mut [f64]) -> R + Sync,
+    R: Send,
+{
+    let n = out.len() / O;
+    let t = threads_for(n);
+    if t <= 1 {
+        return vec![f(inp, out)];
+    }
+    let per = n.div_ceil(t);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = out
+            .chunks_mut(per * O)
+            .zip(inp.chunks(per * I))
+            .map(|(o, i)| {
+                let f = &f;
+                s.spawn(move || f(i, o))
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+    })
+}
+
+/// A flat xyzw slice (length a multiple of 4, checked by `data`) as quaternions.
+fn quats(s: &[f64]) -> &[DQuat] {
+    putar::batch::quats_from_flat(s).unwrap_or(&[])
+}
+
+/// A flat xyzw output slice (length a multiple of 4) as quaternions.
+fn quats_mut(s: &mut [f64]) -> &mut [DQuat] {
+    putar::batch::quats_from_flat_mut(s).unwrap_or(&mut [])
 }
 
 #[inline(always)]
@@ -312,6 +349,7 @@ fn parse_seq(seq: &str) -> PyResult<EulerSeq> {
 }
 
 /// Euler angles (…, 3) in the 3-letter sequence `seq` → quaternions; `scale` multiplies first.
+/// Runs the core's SIMD batch kernel (`batch::euler_to_quats`) on each thread's share.
 #[pyfunction]
 fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> PyResult<Out<'py>> {
     let s = parse_seq(seq)?;
@@ -319,9 +357,24 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> 
     let out = new_out(py, &with_tail(&lead_shape(&angles), &[4]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
+    let b = Batch::best();
     py.allow_threads(|| {
-        for_each_out::<4, _>(o, |i, o| {
-            put_quat(o, DQuat::from_euler(s, [a[3 * i] * scale, a[3 * i + 1] * scale, a[3 * i + 2] * scale]))
+        for_each_chunk::<3, 4, _, _>(a, o, |a, o| {
+            let (a, _) = a.as_chunks::<3>();
+            let o = quats_mut(o);
+            if scale == 1.0 {
+                let _ = b.euler_to_quats(s, a, o);
+            } else {
+                // Scaled copies of cache-sized pieces, so the kernel still reads each input once.
+                let mut buf = [[0.0f64; 3]; 512];
+                for (a, o) in a.chunks(512).zip(o.chunks_mut(512)) {
+                    let buf = &mut buf[..a.len()];
+                    for (d, x) in buf.iter_mut().zip(a) {
+                        *d = [x[0] * scale, x[1] * scale, x[2] * scale];
+                    }
+                    let _ = b.euler_to_quats(s, buf, o);
+                }
+            }
         })
     });
     drop(w);
@@ -329,6 +382,7 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> 
 }
 
 /// Quaternions → Euler angles (…, 3) times `scale`, and whether any was in gimbal lock.
+/// Runs the core's SIMD batch kernel (`batch::quats_to_euler`) on each thread's share.
 #[pyfunction]
 fn as_euler<'py>(py: Python<'py>, quat: Arr<'py>, seq: &str, scale: f64) -> PyResult<(Out<'py>, bool)> {
     let s = parse_seq(seq)?;
@@ -336,18 +390,21 @@ fn as_euler<'py>(py: Python<'py>, quat: Arr<'py>, seq: &str, scale: f64) -> PyRe
     let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
-    let lock = std::sync::atomic::AtomicBool::new(false);
-    py.allow_threads(|| {
-        for_each_out::<3, _>(o, |i, o| {
-            let (a, l) = quat_at(q, i).to_euler(s);
-            if l {
-                lock.store(true, std::sync::atomic::Ordering::Relaxed);
+    let b = Batch::best();
+    let locked = py.allow_threads(|| {
+        for_each_chunk::<4, 3, _, _>(q, o, |q, o| {
+            let (e, _) = o.as_chunks_mut::<3>();
+            let locked = b.quats_to_euler(s, quats(q), e).unwrap_or(0);
+            if scale != 1.0 {
+                o.iter_mut().for_each(|x| *x *= scale);
             }
-            *o = [a[0] * scale, a[1] * scale, a[2] * scale];
+            locked
         })
+        .into_iter()
+        .sum::<usize>()
     });
     drop(w);
-    Ok((out, lock.into_inner()))
+    Ok((out, locked > 0))
 }
 
 /// Hamilton products p * q (normalized), items broadcast: each of p, q has 1 or n items.

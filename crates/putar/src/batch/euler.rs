@@ -31,6 +31,12 @@ pub(crate) trait AtanReal: PolyReal {
     const PI_2: [Self; 2];
     /// π as (rounded value, remainder).
     const PI_: [Self; 2];
+    /// The range of 2|q|² the vector path takes (others go to the scalar path, which
+    /// rescales): narrow enough that the product of the three atan2 denominators (about
+    /// (2|q|²)³, down to 1e-8 times that next to the lock band) stays a normal number.
+    const VEC_MIN: Self;
+    /// Upper end of the vector range (see `VEC_MIN`).
+    const VEC_MAX: Self;
 }
 
 #[allow(clippy::excessive_precision)]
@@ -52,6 +58,8 @@ impl AtanReal for f64 {
     const PI_4: [f64; 2] = [0.7853981633974483, 3.061616997868383e-17];
     const PI_2: [f64; 2] = [1.5707963267948966, 6.123233995736766e-17];
     const PI_: [f64; 2] = [3.141592653589793, 1.2246467991473532e-16];
+    const VEC_MIN: f64 = 1e-80;
+    const VEC_MAX: f64 = 1e80;
 }
 
 #[allow(clippy::excessive_precision)]
@@ -62,6 +70,8 @@ impl AtanReal for f32 {
     const PI_4: [f32; 2] = [0.7853981852531433, -2.1855695000931213e-08];
     const PI_2: [f32; 2] = [1.5707963705062866, -4.3711390001862426e-08];
     const PI_: [f32; 2] = [3.1415927410125732, -8.742278000372485e-08];
+    const VEC_MIN: f32 = 1e-6;
+    const VEC_MAX: f32 = 1e6;
 }
 
 #[inline(always)]
@@ -73,36 +83,84 @@ fn horner<L: Lanes>(z: L, c: &[L::S]) -> L {
     acc
 }
 
-/// Vector atan2(y, x) for finite lanes, in [−π, π] with libm's signs (atan2(±0, x > 0) = ±0,
-/// atan2(±0, x < 0) = ±π, atan2(±0, +0) = ±0). The one difference: atan2(±0, −0) gives ±0
-/// (libm: ±π); the kernels below never pass both arguments zero on their vector path.
+/// P(z), coefficients highest degree first. For the two lengths used (11 for f64, 5 for f32)
+/// by Estrin's scheme — pairs, then pairs of pairs with z², z⁴, z⁸ — so the dependency chain
+/// is about log₂ of the degree long instead of the degree.
 #[inline(always)]
-pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L
+fn poly<L: Lanes>(z: L, c: &[L::S]) -> L {
+    let k = |i: usize| L::splat(c[i]);
+    match c.len() {
+        11 => {
+            let z2 = z * z;
+            let z4 = z2 * z2;
+            let z8 = z4 * z4;
+            // c[10 − j] is the coefficient of z^j.
+            let e0 = k(9).mul_add(z, k(10));
+            let e1 = k(7).mul_add(z, k(8));
+            let e2 = k(5).mul_add(z, k(6));
+            let e3 = k(3).mul_add(z, k(4));
+            let e4 = k(1).mul_add(z, k(2));
+            let f0 = e1.mul_add(z2, e0);
+            let f1 = e3.mul_add(z2, e2);
+            let f2 = k(0).mul_add(z2, e4);
+            let g0 = f1.mul_add(z4, f0);
+            f2.mul_add(z8, g0)
+        }
+        5 => {
+            let z2 = z * z;
+            let z4 = z2 * z2;
+            let e0 = k(3).mul_add(z, k(4));
+            let e1 = k(1).mul_add(z, k(2));
+            let f0 = e1.mul_add(z2, e0);
+            k(0).mul_add(z4, f0)
+        }
+        _ => horner(z, c),
+    }
+}
+
+/// The first half of the vector atan2(y, x): the reduction to atan u, |u| ≤ tan(π/8), with
+/// u = `num / den`. The division is left to the caller, so several atan2 can share one.
+#[derive(Clone, Copy)]
+struct Atan2<L> {
+    num: L,
+    den: L,
+    swap: L,
+    big: L,
+}
+
+/// Reduces atan2(y, x) of finite lanes: t = lo / hi ∈ [0, 1] (|y|, |x| swapped when |y| is
+/// larger), and above tan(π/8) u = (t − 1)/(t + 1), both folded into one quotient. `den` is
+/// at least max(|x|, |y|), zero only when both are.
+#[inline(always)]
+fn atan2_reduce<L: Lanes>(y: L, x: L) -> Atan2<L>
 where
     L::S: AtanReal,
 {
-    let zero = L::splat(L::S::ZERO);
     let (ax, ay) = (x.abs(), y.abs());
-    // Reduce to t = lo / hi ∈ [0, 1], then to |u| ≤ tan(π/8) with u = (t − 1)/(t + 1) above it,
-    // folding both steps into one division.
     let swap = ax.lt(ay);
     let lo = L::select(swap, ax, ay);
     let hi = L::select(swap, ay, ax);
     let big = (hi * L::splat(L::S::TAN_PI_8)).lt(lo);
-    let num = L::select(big, lo - hi, lo);
-    let den = L::select(big, lo + hi, hi);
-    // 0/0 when both are zero: atan 0 = 0 there.
-    let u = L::select(hi.eq(zero), zero, num / den);
+    Atan2 { num: L::select(big, lo - hi, lo), den: L::select(big, lo + hi, hi), swap, big }
+}
+
+/// The second half: atan2(y, x) in [−π, π] from the reduction and u = num / den, with libm's
+/// signs (atan2(±0, x > 0) = ±0, atan2(±0, x < 0) = ±π).
+#[inline(always)]
+fn atan2_finish<L: Lanes>(r: Atan2<L>, u: L, y: L, x: L) -> L
+where
+    L::S: AtanReal,
+{
     let z = u * u;
-    let p = (u * z).mul_add(horner(z, L::S::ATAN), u);
+    let p = (u * z).mul_add(poly(z, L::S::ATAN), u);
     let [q4h, q4l] = L::S::PI_4;
-    let r = L::select(big, (p + L::splat(q4l)) + L::splat(q4h), p);
+    let a = L::select(r.big, (p + L::splat(q4l)) + L::splat(q4h), p);
     let [q2h, q2l] = L::S::PI_2;
-    let r = L::select(swap, (L::splat(q2h) - r) + L::splat(q2l), r);
+    let a = L::select(r.swap, (L::splat(q2h) - a) + L::splat(q2l), a);
     let [ph, pl] = L::S::PI_;
-    let r = L::select(x.lt(zero), (L::splat(ph) - r) + L::splat(pl), r);
-    // r ≥ 0: give it y's sign.
-    r.or(y.and(L::sign_bit()))
+    let a = L::select(x.lt(L::splat(L::S::ZERO)), (L::splat(ph) - a) + L::splat(pl), a);
+    // a ≥ 0: give it y's sign.
+    a.or(y.and(L::sign_bit()))
 }
 
 /// Levi-Civita parity of the axis pair (i, j): true for the cyclic pairs (0,1), (1,2), (2,0).
@@ -146,13 +204,31 @@ where
     let nab = a * a + b * b;
     let ncd = c * c + d * d;
     let n2 = nab + ncd;
-    let in_range = L::splat(L::S::TINY_SQUARED).le(n2).and(n2.le(L::splat(L::S::HUGE_SQUARED)));
-    let beta = L::splat(L::S::TWO) * atan2(ncd.sqrt(), nab.sqrt());
-    let near_lock = beta.le(band.0).or(band.1.le(beta));
-    // NaN norms fail `in_range` too.
-    let scalar = near_lock.or(in_range.xor(zero.eq(zero)));
-    let first = atan2(a * d + b * c, a * c - b * d);
-    let third = atan2(b * c - a * d, a * c + b * d);
+    let in_range = L::splat(L::S::VEC_MIN).le(n2).and(n2.le(L::splat(L::S::VEC_MAX)));
+    // β = 2 atan2(√ncd, √nab) (the scalar form) = atan2(2 √(nab ncd), nab − ncd): the double
+    // angle needs one square root instead of two.
+    let yb = L::splat(L::S::TWO) * (nab * ncd).sqrt();
+    let xb = nab - ncd;
+    let (y1, x1) = (a * d + b * c, a * c - b * d);
+    let (y3, x3) = (b * c - a * d, a * c + b * d);
+    let (rb, r1, r3) = (atan2_reduce(yb, xb), atan2_reduce(y1, x1), atan2_reduce(y3, x3));
+    // One division for the three quotients: every denominator is at least n2 · 1e-8 or so
+    // outside the lock band, so their product stays a normal number for n2 in the vector
+    // range.
+    let d13 = r1.den * r3.den;
+    let inv = L::splat(L::S::ONE) / (rb.den * d13);
+    let ub = rb.num * d13 * inv;
+    let rbd = rb.den * inv;
+    let u1 = r1.num * r3.den * rbd;
+    let u3 = r3.num * r1.den * rbd;
+    let beta = atan2_finish(rb, ub, yb, xb);
+    // The vector result stands when β is strictly inside the band, the norm in range and the
+    // outer denominators non-zero (at exact lock both arguments of an outer atan2 can be zero,
+    // making the shared quotients NaN). Written as "all good" so NaN anywhere fails it.
+    let good = band.0.lt(beta).and(beta.lt(band.1)).and(in_range).and(zero.lt(d13));
+    let scalar = good.xor(zero.eq(zero));
+    let first = atan2_finish(r1, u1, y1, x1);
+    let third = atan2_finish(r3, u3, y3, x3);
     let (middle, third) = if proper {
         (beta, third)
     } else {
