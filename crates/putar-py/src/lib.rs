@@ -561,16 +561,33 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
     let out = new_out(py, &[tt.len(), 4]);
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
+    if nk == 2 {
+        // One segment: the core's SIMD pair kernel on each thread's share of the times,
+        // mapped to fractions in cache-sized pieces.
+        let (k0, k1) = (quat_at(k, 0), quat_at(k, 1));
+        let (t0, dt) = (tk[0], tk[1] - tk[0]);
+        let b = Batch::best();
+        py.allow_threads(|| {
+            for_each_chunk::<1, 4, _, _>(tt, o, |t, o| {
+                let o = quats_mut(o);
+                let mut buf = [0.0f64; 1024];
+                for (t, o) in t.chunks(1024).zip(o.chunks_mut(1024)) {
+                    let buf = &mut buf[..t.len()];
+                    for (f, &x) in buf.iter_mut().zip(t) {
+                        *f = (x - t0) / dt;
+                    }
+                    let _ = b.slerp_pair_at(k0, k1, buf, o);
+                }
+            })
+        });
+        drop(w);
+        return Ok(out);
+    }
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
             let x = tt[i];
             // index of the segment: last i with times[i] <= x, clamped to a valid segment.
-            let seg = if nk == 2 {
-                0
-            } else {
-                let p = tk.partition_point(|&v| v < x);
-                p.saturating_sub(1).min(nk - 2)
-            };
+            let seg = tk.partition_point(|&v| v < x).saturating_sub(1).min(nk - 2);
             let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
             let (axis, angle) = deltas[seg];
             let q = quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha);

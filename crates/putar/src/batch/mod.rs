@@ -33,6 +33,7 @@ use crate::{Error, EulerSeq, Matrix3, Quaternion, Real, Vector3};
 mod euler;
 mod flat;
 mod lanes;
+mod sample;
 mod scalar;
 
 #[cfg(target_arch = "x86_64")]
@@ -240,7 +241,7 @@ static SCALAR_F64: Kernels<f64> = scalar_table!(f64);
 /// rotate_all(putar::DQuat::IDENTITY, &mut v);
 /// assert_eq!(v[0], putar::DVec3::X);
 /// ```
-pub trait BatchReal: Real + private::Sealed + euler::EulerKernels {
+pub trait BatchReal: Real + private::Sealed + euler::EulerKernels + sample::SampleKernels {
     #[doc(hidden)]
     fn kernels(backend: Backend) -> &'static Kernels<Self>;
 }
@@ -737,6 +738,33 @@ impl Batch {
         check_len("quats_to_euler: output angle triples vs quaternions", q.len(), out.len())?;
         Ok(euler::run_quats_to_euler(self.backend, seq, q, out))
     }
+
+    /// Writes the slerp from `a` to `b` at parameter `t[i]` to `out[i]` (unit `a`, `b`; shortest
+    /// path): `a * from_axis_angle(n, t[i] θ)`, normalized, where (n, θ ∈ [0, π]) is the axis
+    /// and angle of `a⁻¹ b` — scipy's `Slerp` on one segment. One key pair sampled at many
+    /// times; the SIMD paths agree with the scalar one within 1e-15 (f64) / 1e-6 (f32) per
+    /// component for |t θ| up to 1e6 (f64) / 8e3 (f32), beyond which the scalar path is used.
+    ///
+    /// ```
+    /// use putar::{batch::Batch, DQuat};
+    /// let (a, b) = (DQuat::IDENTITY, DQuat::from_rotation_z(1.0));
+    /// let t = [0.0, 0.25, 0.5, 0.75, 1.0];
+    /// let mut out = [DQuat::IDENTITY; 5];
+    /// Batch::best().slerp_pair_at(a, b, &t, &mut out).unwrap();
+    /// assert!(out[2].abs_diff_eq(DQuat::from_rotation_z(0.5), 1e-15));
+    /// assert!(out[4].abs_diff_eq(b, 1e-15));
+    /// ```
+    pub fn slerp_pair_at<T: BatchReal>(
+        self,
+        a: Quaternion<T>,
+        b: Quaternion<T>,
+        t: &[T],
+        out: &mut [Quaternion<T>],
+    ) -> Result<(), Error> {
+        check_len("slerp_pair_at: output quaternions vs parameters", t.len(), out.len())?;
+        sample::run_slerp_pair(self.backend, a, b, t, out);
+        Ok(())
+    }
 }
 
 /// [`Batch::rotate_vectors`] on the best backend.
@@ -955,6 +983,23 @@ pub fn quats_to_euler<T: BatchReal>(
     out: &mut [[T; 3]],
 ) -> Result<usize, Error> {
     Batch::best().quats_to_euler(seq, q, out)
+}
+
+/// [`Batch::slerp_pair_at`] on the best backend.
+///
+/// ```
+/// use putar::{batch, Quat};
+/// let mut out = [Quat::IDENTITY; 1];
+/// batch::slerp_pair_at(Quat::IDENTITY, Quat::from_rotation_x(1.0), &[0.5], &mut out).unwrap();
+/// assert!(out[0].abs_diff_eq(Quat::from_rotation_x(0.5), 1e-6));
+/// ```
+pub fn slerp_pair_at<T: BatchReal>(
+    a: Quaternion<T>,
+    b: Quaternion<T>,
+    t: &[T],
+    out: &mut [Quaternion<T>],
+) -> Result<(), Error> {
+    Batch::best().slerp_pair_at(a, b, t, out)
 }
 
 #[cfg(test)]
