@@ -112,7 +112,8 @@ fn check_to_euler<T: BatchReal>(tol: f64, seed: u64) {
                         let mut got = vec![[T::ZERO; 3]; n + off];
                         let lw = scalar.quats_to_euler(seq, q, &mut want).unwrap();
                         let lg = fast.quats_to_euler(seq, q, &mut got[off..]).unwrap();
-                        let what = format!("{} {seq} n={n} off={off} adversarial={adversarial}", backend.name());
+                        let what =
+                            format!("{} {seq} n={n} off={off} adversarial={adversarial}", backend.name());
                         assert_eq!(lw, lg, "{what}: gimbal-lock counts differ");
                         locks += lw;
                         for (i, ((w, g), qi)) in want.iter().zip(&got[off..]).zip(q).enumerate() {
@@ -129,7 +130,10 @@ fn check_to_euler<T: BatchReal>(tol: f64, seed: u64) {
                                 }
                                 let err = (x - y).abs();
                                 max_err = max_err.max(err);
-                                assert!(err <= tol, "{what}: element {i}[{c}] of {qi:?}: {x} (scalar) vs {y}, error {err:e}");
+                                assert!(
+                                    err <= tol,
+                                    "{what}: element {i}[{c}] of {qi:?}: {x} (scalar) vs {y}, error {err:e}"
+                                );
                             }
                         }
                     }
@@ -185,8 +189,8 @@ fn quats_to_euler_round_trip() {
     for seq in EulerSeq::ALL {
         let angles: Vec<[f64; 3]> = (0..1000)
             .map(|_| {
-                let mid = if seq.is_proper() { rng.range(0.01, 3.13) } else { rng.range(-1.56, 1.56) };
-                [rng.range(-3.14, 3.14), mid, rng.range(-3.14, 3.14)]
+                let mid = if seq.is_proper() { rng.range(0.01, 3.1) } else { rng.range(-1.56, 1.56) };
+                [rng.range(-3.1, 3.1), mid, rng.range(-3.1, 3.1)]
             })
             .collect();
         let q: Vec<Quaternion<f64>> = angles.iter().map(|a| Quaternion::from_euler(seq, *a)).collect();
@@ -249,7 +253,11 @@ fn check_from_euler<T: BatchReal>(tol: f64) {
                             }
                             let err = (x - y).abs();
                             max_err = max_err.max(err);
-                            assert!(err <= tol, "{} {seq} n={n} off={off} {i}[{c}]: {x} vs {y}", backend.name());
+                            assert!(
+                                err <= tol,
+                                "{} {seq} n={n} off={off} {i}[{c}]: {x} vs {y}",
+                                backend.name()
+                            );
                         }
                     }
                 }

@@ -73,7 +73,12 @@ fn check<T: BatchReal>(tol: f64, huge: f64) {
                         for (c, (x, y)) in w.to_array().iter().zip(g.to_array()).enumerate() {
                             let (x, y) = (x.to_f64(), y.to_f64());
                             if x.is_nan() || y.is_nan() {
-                                assert!(x.is_nan() && y.is_nan(), "{} t={:?}: {x} vs {y}", backend.name(), t[i]);
+                                assert!(
+                                    x.is_nan() && y.is_nan(),
+                                    "{} t={:?}: {x} vs {y}",
+                                    backend.name(),
+                                    t[i]
+                                );
                                 continue;
                             }
                             // Large parameters: the argument t θ / 2 itself is rounded differently.

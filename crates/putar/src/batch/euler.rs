@@ -55,21 +55,26 @@ impl AtanReal for f64 {
         -0.3333333333333333,
     ];
     const TAN_PI_8: f64 = 0.41421356237309503;
-    const PI_4: [f64; 2] = [0.7853981633974483, 3.061616997868383e-17];
-    const PI_2: [f64; 2] = [1.5707963267948966, 6.123233995736766e-17];
-    const PI_: [f64; 2] = [3.141592653589793, 1.2246467991473532e-16];
+    const PI_4: [f64; 2] = [core::f64::consts::FRAC_PI_4, 3.061616997868383e-17];
+    const PI_2: [f64; 2] = [core::f64::consts::FRAC_PI_2, 6.123233995736766e-17];
+    const PI_: [f64; 2] = [core::f64::consts::PI, 1.2246467991473532e-16];
     const VEC_MIN: f64 = 1e-80;
     const VEC_MAX: f64 = 1e80;
 }
 
 #[allow(clippy::excessive_precision)]
 impl AtanReal for f32 {
-    const ATAN: &'static [f32] =
-        &[-0.06451927870512009, 0.10743731260299683, -0.14263956248760223, 0.19999539852142334, -0.3333333134651184];
+    const ATAN: &'static [f32] = &[
+        -0.06451927870512009,
+        0.10743731260299683,
+        -0.14263956248760223,
+        0.19999539852142334,
+        -0.3333333134651184,
+    ];
     const TAN_PI_8: f32 = 0.4142135679721832;
-    const PI_4: [f32; 2] = [0.7853981852531433, -2.1855695000931213e-08];
-    const PI_2: [f32; 2] = [1.5707963705062866, -4.3711390001862426e-08];
-    const PI_: [f32; 2] = [3.1415927410125732, -8.742278000372485e-08];
+    const PI_4: [f32; 2] = [core::f32::consts::FRAC_PI_4, -2.1855695000931213e-08];
+    const PI_2: [f32; 2] = [core::f32::consts::FRAC_PI_2, -4.3711390001862426e-08];
+    const PI_: [f32; 2] = [core::f32::consts::PI, -8.742278000372485e-08];
     const VEC_MIN: f32 = 1e-6;
     const VEC_MAX: f32 = 1e6;
 }
@@ -240,7 +245,11 @@ where
 
 /// Scalar reference: `to_euler` of each quaternion; returns how many were in gimbal lock.
 #[inline]
-pub(crate) fn quats_to_euler_scalar<T: Real>(seq: EulerSeq, q: &[Quaternion<T>], out: &mut [Vector3<T>]) -> usize {
+pub(crate) fn quats_to_euler_scalar<T: Real>(
+    seq: EulerSeq,
+    q: &[Quaternion<T>],
+    out: &mut [Vector3<T>],
+) -> usize {
     let mut locked = 0;
     for (o, q) in out.iter_mut().zip(q) {
         let (a, lock) = q.to_euler(seq);
@@ -278,7 +287,11 @@ where
 
 /// Vector `to_euler` over a slice; returns how many quaternions were in gimbal lock.
 #[inline(always)]
-pub(crate) fn quats_to_euler<L: Lanes>(seq: EulerSeq, q: &[Quaternion<L::S>], out: &mut [Vector3<L::S>]) -> usize
+pub(crate) fn quats_to_euler<L: Lanes>(
+    seq: EulerSeq,
+    q: &[Quaternion<L::S>],
+    out: &mut [Vector3<L::S>],
+) -> usize
 where
     L::S: AtanReal,
 {
