@@ -192,9 +192,11 @@ def main():
         lines.append(f"| single {name} < 1 µs | {fmt_t(t)} | {'yes' if t < 1e-6 else 'no'} |")
     lines.append(
         "\nThe ratios depend on the load of the machine (2 cores shared with other jobs while "
-        f"this ran; load average {os.getloadavg()[0]:.1f} at the end). as_euler, magnitude and "
-        "as_mrp are dominated by libm's atan2/sqrt in both libraries, and from_quat, as_quat, "
-        "as_matrix and inv by memory traffic, so those ratios stay small.\n"
+        f"this ran; load average {os.getloadavg()[0]:.1f} at the end). magnitude and as_mrp are "
+        "dominated by libm's atan2/sqrt in both libraries, and from_quat, as_quat, as_matrix "
+        "and inv by memory traffic, so those ratios stay small. as_euler, from_euler and the "
+        "2-key Slerp run the core's SIMD batch kernels (vector atan2 / sine-cosine) on every "
+        "core.\n"
     )
     text = "\n".join(lines) + "\n"
     if out:
