@@ -3,13 +3,17 @@
 //! once over [`Lanes`] with the axis indices of the sequence as constants, so every one of the
 //! 12 axis patterns compiles to straight-line register code (no indexing at run time).
 //!
-//! Quaternion → angles follows `euler.rs`'s `decompose` step by step (Bernardes & Viollet) with
-//! a vector `atan2` of its own: the atan2 arguments are formed with the same operations as the
-//! scalar code (no fused multiply-adds), so only `atan2` itself differs, by a few ulp. Groups
-//! where a lane is at or near gimbal lock (within a few ulp of the threshold, so the lock
-//! decision cannot differ from the scalar one), or whose norm needs rescaling (zero, NaN,
-//! infinite, huge or tiny), are computed by the scalar `to_euler`, which is therefore the
-//! authority for the lock flag, the third-angle-0 convention and NaN handling.
+//! Quaternion → angles follows `euler.rs`'s `decompose` (Bernardes & Viollet) with a vector
+//! `atan2` of its own (range reduction to |u| ≤ tan(π/8) and a fitted polynomial): the outer
+//! angles' atan2 arguments are formed with the same operations as the scalar code (no fused
+//! multiply-adds); the middle angle uses the double-angle form atan2(2√(|ab|²|cd|²),
+//! |ab|² − |cd|²) (one square root instead of two); the three atan2 share one division. The
+//! results differ from the scalar ones by a few ulp (tests: at most 1 ulp of π seen, 4e-16).
+//! Groups where a lane is at or near gimbal lock (16 ulp past the threshold, farther than the
+//! two paths' β can differ, so the lock decision is the scalar one), or whose norm is outside
+//! the vector range (zero, NaN, infinite, huge or tiny), are computed by the scalar
+//! `to_euler`, which is therefore the authority for the lock flag, the third-angle-0
+//! convention and NaN handling.
 #![allow(unsafe_code)]
 
 use super::lanes::{sin_cos, Lanes, PolyReal};
@@ -204,7 +208,8 @@ where
     let v = [x, y, z];
     let (qi, qj) = (v[I], v[J]);
     let qk = if even { v[k3] } else { -v[k3] };
-    // Same operations as the scalar code, unfused, so the atan2 arguments are bit-identical.
+    // Same operations as the scalar code, unfused, so the outer atan2 arguments are
+    // bit-identical to the scalar ones.
     let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
     let nab = a * a + b * b;
     let ncd = c * c + d * d;
