@@ -366,13 +366,11 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> 
                 let _ = b.euler_to_quats(s, a, o);
             } else {
                 // Scaled copies of cache-sized pieces, so the kernel still reads each input once.
-                let mut buf = [[0.0f64; 3]; 512];
+                let mut buf: Vec<[f64; 3]> = Vec::with_capacity(a.len().min(512));
                 for (a, o) in a.chunks(512).zip(o.chunks_mut(512)) {
-                    let buf = &mut buf[..a.len()];
-                    for (d, x) in buf.iter_mut().zip(a) {
-                        *d = [x[0] * scale, x[1] * scale, x[2] * scale];
-                    }
-                    let _ = b.euler_to_quats(s, buf, o);
+                    buf.clear();
+                    buf.extend(a.iter().map(|x| [x[0] * scale, x[1] * scale, x[2] * scale]));
+                    let _ = b.euler_to_quats(s, &buf, o);
                 }
             }
         })
@@ -570,13 +568,15 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
         py.allow_threads(|| {
             for_each_chunk::<1, 4, _, _>(tt, o, |t, o| {
                 let o = quats_mut(o);
-                let mut buf = [0.0f64; 1024];
+                if t0 == 0.0 && dt == 1.0 {
+                    let _ = b.slerp_pair_at(k0, k1, t, o);
+                    return;
+                }
+                let mut buf: Vec<f64> = Vec::with_capacity(t.len().min(1024));
                 for (t, o) in t.chunks(1024).zip(o.chunks_mut(1024)) {
-                    let buf = &mut buf[..t.len()];
-                    for (f, &x) in buf.iter_mut().zip(t) {
-                        *f = (x - t0) / dt;
-                    }
-                    let _ = b.slerp_pair_at(k0, k1, buf, o);
+                    buf.clear();
+                    buf.extend(t.iter().map(|&x| (x - t0) / dt));
+                    let _ = b.slerp_pair_at(k0, k1, &buf, o);
                 }
             })
         });
