@@ -12,6 +12,7 @@ radians unless ``degrees=True``.
 
 from __future__ import annotations
 
+import itertools
 import math
 import operator
 import re
@@ -90,6 +91,15 @@ def _check_seq(seq, max_len=3, exact=False, upto=False):
     if any(seq[i] == seq[i + 1] for i in range(n - 1)):
         raise ValueError(f"Expected consecutive axes to be different, got {seq}")
     return intrinsic
+
+
+# The 24 valid 3-letter sequences: a set lookup instead of the full check for the common case.
+_SEQ3 = frozenset(
+    "".join(t)
+    for c in ("xyz", "XYZ")
+    for t in itertools.product(c, repeat=3)
+    if t[0] != t[1] and t[1] != t[2]
+)
 
 
 def _pad_seq(seq):
@@ -225,7 +235,8 @@ class Rotation:
         ('xyz') or uppercase intrinsic ('XYZ'); ``angles`` shape ``(len(seq),)`` for one
         rotation or ``(..., len(seq))`` (a scalar or ``(N,)`` for a 1-letter sequence)."""
         a = _f64(angles)
-        _check_seq(seq, upto=a.ndim < 3)
+        if type(seq) is not str or seq not in _SEQ3:
+            _check_seq(seq, upto=a.ndim < 3)
         n = len(seq)
         if a.ndim == 0:
             a = a[None]
@@ -434,7 +445,8 @@ class Rotation:
         """Euler angles in the 3-letter sequence ``seq`` (scipy's ranges: first and third in
         [−π, π], middle in [−π/2, π/2] or [0, π]). At gimbal lock the third angle is set to
         zero and a UserWarning is issued unless ``suppress_warnings``."""
-        _check_seq(seq, exact=True)
+        if type(seq) is not str or seq not in _SEQ3:
+            _check_seq(seq, exact=True)
         e, lock = _putar.as_euler(self._quat, seq, 180 / math.pi if degrees else 1.0)
         if lock and not suppress_warnings:
             warnings.warn(_GIMBAL_MSG, UserWarning, stacklevel=2)
@@ -775,9 +787,15 @@ class Slerp:
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
-        t = np.atleast_1d(t)
         t0, t1 = self.times[0], self.times[-1]
-        if t.size and (not (t.min() >= t0) or not (t.max() <= t1)):
+        if single:
+            # One time: a float comparison instead of two array reductions.
+            x = float(t)
+            bad = not (x >= t0) or not (x <= t1)
+            t = t.reshape(1)
+        else:
+            bad = t.size and (not (t.min() >= t0) or not (t.max() <= t1))
+        if bad:
             raise ValueError(
                 f"Interpolation times must be within the range [{t0}, {t1}], both inclusive."
             )
