@@ -76,28 +76,38 @@ where
 }
 
 /// Runs `f(inputs, outputs)` on matching pieces of the items (`I` input and `O` output values
-/// per item), one piece per thread for large batches; returns the results in order.
-fn for_each_chunk<const I: usize, const O: usize, R, F>(inp: &[f64], out: &mut [f64], f: F) -> Vec<R>
+/// per item) and returns the sum of its results. Large batches are cut into pieces of
+/// `PIECE` items that the threads (the calling one included) take one after the other, so a
+/// thread the OS preempts on a busy machine does not hold the others up at the end.
+fn for_each_chunk<const I: usize, const O: usize, F>(inp: &[f64], out: &mut [f64], f: F) -> usize
 where
-    F: Fn(&[f64], &mut [f64]) -> R + Sync,
-    R: Send,
+    F: Fn(&[f64], &mut [f64]) -> usize + Sync,
 {
+    const PIECE: usize = 1 << 13;
     let n = out.len() / O;
     let t = threads_for(n);
     if t <= 1 {
-        return vec![f(inp, out)];
+        return f(inp, out);
     }
-    let per = n.div_ceil(t);
+    let work = std::sync::Mutex::new(out.chunks_mut(PIECE * O).zip(inp.chunks(PIECE * I)));
+    let worker = || {
+        let mut sum = 0;
+        loop {
+            // The lock is released before the piece is processed.
+            let next = work.lock().ok().and_then(|mut w| w.next());
+            match next {
+                Some((o, i)) => sum += f(i, o),
+                None => return sum,
+            }
+        }
+    };
     std::thread::scope(|s| {
-        let handles: Vec<_> = out
-            .chunks_mut(per * O)
-            .zip(inp.chunks(per * I))
-            .map(|(o, i)| {
-                let f = &f;
-                s.spawn(move || f(i, o))
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))).collect()
+        let others: Vec<_> = (1..t).map(|_| s.spawn(worker)).collect();
+        let mine = worker();
+        mine + others
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .sum::<usize>()
     })
 }
 
@@ -359,7 +369,7 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> 
     let o = w.as_slice_mut()?;
     let b = Batch::best();
     py.allow_threads(|| {
-        for_each_chunk::<3, 4, _, _>(a, o, |a, o| {
+        for_each_chunk::<3, 4, _>(a, o, |a, o| {
             let (a, _) = a.as_chunks::<3>();
             let o = quats_mut(o);
             if scale == 1.0 {
@@ -373,6 +383,7 @@ fn from_euler<'py>(py: Python<'py>, seq: &str, angles: Arr<'py>, scale: f64) -> 
                     let _ = b.euler_to_quats(s, &buf, o);
                 }
             }
+            0
         })
     });
     drop(w);
@@ -390,7 +401,7 @@ fn as_euler<'py>(py: Python<'py>, quat: Arr<'py>, seq: &str, scale: f64) -> PyRe
     let o = w.as_slice_mut()?;
     let b = Batch::best();
     let locked = py.allow_threads(|| {
-        for_each_chunk::<4, 3, _, _>(q, o, |q, o| {
+        for_each_chunk::<4, 3, _>(q, o, |q, o| {
             let (e, _) = o.as_chunks_mut::<3>();
             let locked = b.quats_to_euler(s, quats(q), e).unwrap_or(0);
             if scale != 1.0 {
@@ -398,8 +409,6 @@ fn as_euler<'py>(py: Python<'py>, quat: Arr<'py>, seq: &str, scale: f64) -> PyRe
             }
             locked
         })
-        .into_iter()
-        .sum::<usize>()
     });
     drop(w);
     Ok((out, locked > 0))
@@ -566,11 +575,11 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
         let (t0, dt) = (tk[0], tk[1] - tk[0]);
         let b = Batch::best();
         py.allow_threads(|| {
-            for_each_chunk::<1, 4, _, _>(tt, o, |t, o| {
+            for_each_chunk::<1, 4, _>(tt, o, |t, o| {
                 let o = quats_mut(o);
                 if t0 == 0.0 && dt == 1.0 {
                     let _ = b.slerp_pair_at(k0, k1, t, o);
-                    return;
+                    return 0;
                 }
                 let mut buf: Vec<f64> = Vec::with_capacity(t.len().min(1024));
                 for (t, o) in t.chunks(1024).zip(o.chunks_mut(1024)) {
@@ -578,6 +587,7 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
                     buf.extend(t.iter().map(|&x| (x - t0) / dt));
                     let _ = b.slerp_pair_at(k0, k1, &buf, o);
                 }
+                0
             })
         });
         drop(w);
