@@ -1,7 +1,11 @@
 //! Euler-angle batch kernels: quaternions → angles ([`quats_to_euler`](super::Batch::quats_to_euler))
 //! and angles → quaternions ([`euler_to_quats`](super::Batch::euler_to_quats)), both written
 //! once over [`Lanes`] with the axis indices of the sequence as constants, so every one of the
-//! 12 axis patterns compiles to straight-line register code (no indexing at run time).
+//! 12 axis patterns compiles to straight-line register code (no indexing at run time), and
+//! with no closures handed to core's generic functions: `array::map` and friends are compiled
+//! without the entry point's target features, so AVX2 register methods inside such a closure
+//! become out-of-line calls per instruction (the earlier `euler_to_quats` built its factors
+//! with `order.map(|k| …)` and ran 10× slower than the scalar loop on AVX2 for that reason).
 //!
 //! Quaternion → angles follows `euler.rs`'s `decompose` (Bernardes & Viollet) with a vector
 //! `atan2` of its own (range reduction to |u| ≤ tan(π/8) and a fitted polynomial): the outer
