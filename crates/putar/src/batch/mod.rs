@@ -718,8 +718,9 @@ impl Batch {
     /// Writes `q[i].to_euler(seq).0` to `out[i]` and returns how many of the quaternions were
     /// in gimbal lock (`to_euler(seq).1`): quaternions to Euler angles (radians, in the order
     /// of the sequence's letters), with [`Quaternion::to_euler`]'s ranges, lock convention
-    /// (third angle 0) and NaN handling. The SIMD paths agree with the scalar one within 1e-15
-    /// rad (f64) / 1e-6 rad (f32) and take the same lock decisions.
+    /// (third angle 0) and NaN handling. The SIMD paths agree with the scalar one within
+    /// 4·π·1e-16 rad (f64) / 4·π·6e-8 rad (f32) (a few ulp of π), take the same lock decisions
+    /// and give bit-identical angles for the quaternions in gimbal lock.
     ///
     /// ```
     /// use putar::{batch::Batch, DQuat, EulerSeq};
@@ -742,8 +743,8 @@ impl Batch {
     /// Writes the slerp from `a` to `b` at parameter `t[i]` to `out[i]` (unit `a`, `b`; shortest
     /// path): `a * from_axis_angle(n, t[i] θ)`, normalized, where (n, θ ∈ [0, π]) is the axis
     /// and angle of `a⁻¹ b` — scipy's `Slerp` on one segment. One key pair sampled at many
-    /// times; the SIMD paths agree with the scalar one within 1e-15 (f64) / 1e-6 (f32) per
-    /// component for |t θ| up to 1e6 (f64) / 8e3 (f32), beyond which the scalar path is used.
+    /// times; the SIMD paths agree with the scalar one within 1e-15 (f64) / 1e-6 (f32) times
+    /// (1 + |t|) per component (for |t θ| beyond 1e6 (f64) / 8e3 (f32) the scalar path is used).
     ///
     /// ```
     /// use putar::{batch::Batch, DQuat};
