@@ -744,7 +744,7 @@ impl Batch {
     /// path): `a * from_axis_angle(n, t[i] θ)`, normalized, where (n, θ ∈ [0, π]) is the axis
     /// and angle of `a⁻¹ b` — scipy's `Slerp` on one segment. One key pair sampled at many
     /// times; the SIMD paths agree with the scalar one within 1e-15 (f64) / 1e-6 (f32) times
-    /// (1 + |t|) per component (for |t θ| beyond 1e6 (f64) / 8e3 (f32) the scalar path is used).
+    /// (1 + |t|) per component (for |t θ / 2| beyond 1e6 (f64) / 8192 (f32) the scalar path is used).
     ///
     /// ```
     /// use putar::{batch::Batch, DQuat};
