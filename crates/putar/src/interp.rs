@@ -298,68 +298,73 @@ pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T>
 // Fast slerp without trigonometry.
 // ---------------------------------------------------------------------------------------------
 
-/// Coefficients (α_i, β_i) of the nested product form of [`Quaternion::slerp_fast`], fitted by
-/// iteratively reweighted least squares (a minimax fit) of the rotation-angle error over
-/// t ∈ [0, 1], cos θ ∈ [0, 1]. They start from the exact series of sin(tθ)/sin θ in
-/// (cos θ − 1), whose recurrence has α_i = 1/(i(2i + 1)), β_i = i/(2i + 1), and end far from
-/// it: four fitted terms beat eighteen exact ones.
-pub(crate) const FAST_ALPHA: [f64; 4] =
-    [0.33310466284161533, 0.10259356314441562, 0.08698918969807751, -0.41833451349673617];
-pub(crate) const FAST_BETA: [f64; 4] =
-    [-0.24161021041690137, 0.0054850736685303925, 0.1299734585526945, -1.056788585242249];
+/// Coefficients of the fast slerp's two fitted polynomials (see [`Quaternion::slerp_fast`]):
+/// H(u) = u (h₀ + h₁u + h₂u² + h₃u³ + h₄u⁴) ≈ θ² for cos θ = 1 − u, and
+/// Q(z) = 1 + q₁z + q₂z² + q₃z³ ≈ sin(√z)/√z. The pair has one redundant scale (H → λH with
+/// q_k → q_k/λᵏ gives the same slerp), fixed by q₁ = −1/6. Fitted together from their Taylor
+/// coefficients by iteratively reweighted least squares (a minimax fit) of the rotation-angle
+/// error over t ∈ [0, 1], cos θ ∈ [0, 1]; the fit moves them a little and cuts the error of the
+/// truncated series by two orders of magnitude.
+pub(crate) const FAST_H: [f64; 5] =
+    [2.001114491683607, 0.3217205856776125, 0.12837040920326775, -0.031106591573313507, 0.04709333236878751];
+pub(crate) const FAST_Q: [f64; 3] = [-1.0 / 6.0, 0.008312922453695082, -0.00018562377331940463];
 
-/// Proportional to sin(tθ)/sin θ (the common factor drops out when normalizing):
-/// t·(1 + u k₁(1 + u k₂(1 + u k₃(1 + u k₄)))), u = cos θ − 1, k_i = α_i t² − β_i.
+/// H(u) ≈ θ² = acos²(1 − u), u = 1 − |a·b| ∈ [0, 1] (shared by both weights). Written as
+/// u(h₀ + h₁u) + u³(h₂ + h₃u + h₄u²) so that the halves are computed in parallel.
 #[inline(always)]
-fn fast_weight<T: Real>(t: T, u: T, u2: T, u3: T, u4: T) -> T {
-    // Expanded as t·(1 + u p₁ + u² p₂ + u³ p₃ + u⁴ p₄), p_i = k₁…k_i, so that the k_i and the
-    // powers of u are computed independently (a shorter dependency chain than Horner's).
-    let t2 = t * t;
-    let k = |i: usize| T::from_f64(FAST_ALPHA[i]) * t2 - T::from_f64(FAST_BETA[i]);
-    let (k1, k2, k3, k4) = (k(0), k(1), k(2), k(3));
-    let p2 = k1 * k2;
-    let p4 = p2 * (k3 * k4);
-    let p3 = p2 * k3;
-    t * ((T::ONE + u * k1) + (u2 * p2 + u3 * p3) + u4 * p4)
+fn fast_theta2<T: Real>(u: T) -> T {
+    let h = |i: usize| T::from_f64(FAST_H[i]);
+    let u2 = u * u;
+    let u3 = u2 * u;
+    u * (h(0) + h(1) * u) + u3 * ((h(2) + h(3) * u) + h(4) * u2)
+}
+
+/// t·Q(t²θ²) ≈ sin(tθ)/θ, proportional to slerp's weight sin(tθ)/sin θ (the common factor
+/// θ/sin θ drops out when normalizing). Q in Estrin's form: (1 + q₁z) + z²(q₂ + q₃z).
+#[inline(always)]
+fn fast_weight<T: Real>(t: T, theta2: T) -> T {
+    let q = |i: usize| T::from_f64(FAST_Q[i]);
+    let z = t * t * theta2;
+    let z2 = z * z;
+    t * ((T::ONE + q(0) * z) + z2 * (q(1) + q(2) * z))
 }
 
 impl<T: Real> Quaternion<T> {
-    /// Slerp without trigonometry: the weights come from a fitted polynomial in t² and cos θ
-    /// (four fitted factors per weight, about 35 multiply-adds in all, then one scalar square
-    /// root and division; no branches, the shortest-path sign is a `copysign`). The polynomial
-    /// fixes the ratio of the two weights — where on the arc the result lies — and the
+    /// Slerp without trigonometry: slerp's weights sin((1−t)θ)/sin θ and sin(tθ)/sin θ up to a
+    /// common factor, as t·Q(t²H(cos θ)) with two small fitted polynomials (H ≈ θ², degree 5;
+    /// Q ≈ sin φ/φ in φ², degree 3; about 30 multiplications and additions in all, the two weights
+    /// independent), then one scalar square root and division to normalize. No branches; the
+    /// shortest-path sign is a `copysign`. The weights fix where on the arc the result lies, the
     /// normalization its length. Shortest path like [`Quaternion::slerp`].
     ///
     /// **Accuracy (measured):** the rotation-angle error against an exact f64 slerp is at most
-    /// **1.3e-6 rad in f64 and 1.6e-6 rad in f32** over all pairs of unit quaternions and all
+    /// **4.8e-7 rad in f64 and 7.8e-7 rad in f32** over all pairs of unit quaternions and all
     /// t in [0, 1], the input rotation angle swept densely over [0, π] (test
-    /// `tests/fast_slerp.rs` asserts ≤ 1.5e-6 and ≤ 2e-6 rad). The result is unit to
+    /// `tests/fast_slerp.rs` asserts ≤ 6e-7 and ≤ 1e-6 rad). The result is unit to
     /// rounding. t = 0 and t = 1 are not reproduced bit-exactly (within the same bound). Outside
     /// [0, 1] it is not an extrapolation; clamp `t` first. Precondition: unit inputs (the
     /// normalization assumes them).
     ///
-    /// Speed (rough, on a loaded 2-core machine, best of 7 runs over 4096 pairs): about 15 ns
-    /// against 45–58 ns for [`Quaternion::slerp`], a ratio of about 0.3; `make bench` has the
-    /// real numbers.
+    /// Speed: `make bench` compares it with [`Quaternion::slerp`] on the same inputs
+    /// (`single_f32/fast_slerp`, `single_f64/fast_slerp`).
     ///
     /// ```
     /// use putar::DQuat;
     /// let (a, b) = (DQuat::from_rotation_x(0.3), DQuat::from_rotation_y(2.5));
     /// let exact = a.slerp(b, 0.3);
-    /// assert!(a.slerp_fast(b, 0.3).angle_between(exact) < 1.5e-6);
+    /// assert!(a.slerp_fast(b, 0.3).angle_between(exact) < 1e-6);
     /// ```
     #[inline]
     pub fn slerp_fast(self, end: Self, t: T) -> Self {
         let d = self.dot(end);
         let x = d.abs();
-        let u = x - T::ONE;
-        let u2 = u * u;
-        let (u3, u4) = (u2 * u, u2 * u2);
-        let wa = fast_weight(T::ONE - t, u, u2, u3, u4);
-        let wb = fast_weight(t, u, u2, u3, u4);
-        // The fit pins the ratio of the weights (the direction on the arc), not their scale:
-        // normalize with |wa a + wb b|² = wa² + wb² + 2 wa wb |a·b| (unit a, b), on scalars.
-        let inv = T::ONE / (wa * wa + wb * wb + T::TWO * wa * wb * x).sqrt();
-        self * (wa * inv) + end * (wb * inv).copysign(d)
+        let theta2 = fast_theta2(T::ONE - x);
+        let wa = fast_weight(T::ONE - t, theta2);
+        let wb = fast_weight(t, theta2);
+        // The combination and its length are computed side by side: |wa a + wb b|² =
+        // wa² + wb² + 2 wa wb |a·b| for unit a, b.
+        let q = self * wa + end * wb.copysign(d);
+        let n2 = (wa * wa + wb * wb) + (wa * wb) * (x + x);
+        q * (T::ONE / n2.sqrt())
     }
 }

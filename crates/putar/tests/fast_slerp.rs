@@ -73,33 +73,35 @@ fn sweep(n_angle: usize, n_t: usize, seed: u64) -> (f64, f64, f64, f64) {
 fn error_bound_dense_sweep() {
     let (e64, n64, e32, n32) = sweep(5_000, 100, 1);
     println!("fast slerp max angle error: f64 {e64:e} rad, f32 {e32:e} rad; |norm-1|: {n64:e}, {n32:e}");
-    assert!(e64 <= 1.5e-6, "f64 error {e64}");
-    assert!(e32 <= 2e-6, "f32 error {e32}");
+    // Measured 4.79e-7 (f64) and 7.73e-7 (f32, the fit's error plus f32 rounding).
+    assert!(e64 <= 6e-7, "f64 error {e64}");
+    assert!(e32 <= 1e-6, "f32 error {e32}");
     assert!(n64 <= 1e-15 && n32 <= 3e-7, "not unit: {n64} {n32}");
     // The target, with room.
     assert!(e64.max(e32) < 1e-5);
 }
 
 #[test]
-fn error_bound_dense_in_t_near_the_worst_angles() {
-    // The error peaks where the fit is hardest (θ near π, i.e. dot near 0): refine t there.
-    let (e64, _, e32, _) = {
-        let mut rng = Rng(2);
-        let (mut e64, mut e32) = (0.0f64, 0.0f64);
-        for i in 0..=200 {
-            let angle = PI * (0.8 + 0.2 * i as f64 / 200.0);
-            let a = rng.quat();
-            let b = a * DQuat::from_axis_angle(rng.unit_vec(), angle);
-            for j in 0..=1000 {
-                let t = j as f64 / 1000.0;
-                e64 = e64.max(a.slerp_fast(b, t).angle_between(exact(a, b, t)));
-                let q32 = a.cast::<f32>().slerp_fast(b.cast::<f32>(), t as f32).cast::<f64>();
-                e32 = e32.max(q32.angle_between(exact(a.cast::<f32>().cast(), b.cast::<f32>().cast(), t)));
-            }
+fn error_bound_dense_in_t_where_the_error_peaks() {
+    // The minimax fit's error equioscillates over input angles from about 0.3π to π (smaller
+    // angles are far more accurate): refine t there.
+    let mut rng = Rng(2);
+    let (mut e64, mut e32) = (0.0f64, 0.0f64);
+    for i in 0..=400 {
+        let angle = PI * (0.25 + 0.75 * i as f64 / 400.0);
+        let a = rng.quat();
+        let b = a * DQuat::from_axis_angle(rng.unit_vec(), angle);
+        let (a32, b32) = (a.cast::<f32>(), b.cast::<f32>());
+        let (a3, b3) = (a32.cast::<f64>(), b32.cast::<f64>());
+        for j in 0..=1000 {
+            let t = j as f64 / 1000.0;
+            e64 = e64.max(a.slerp_fast(b, t).angle_between(exact(a, b, t)));
+            let q32 = a32.slerp_fast(b32, t as f32).cast::<f64>();
+            e32 = e32.max(q32.angle_between(exact(a3, b3, t)));
         }
-        (e64, 0.0, e32, 0.0)
-    };
-    assert!(e64 <= 1.5e-6 && e32 <= 2e-6, "{e64} {e32}");
+    }
+    println!("where the error peaks: f64 {e64:e} rad, f32 {e32:e} rad");
+    assert!(e64 <= 6e-7 && e32 <= 1e-6, "{e64} {e32}");
 }
 
 #[test]
@@ -107,7 +109,7 @@ fn agrees_with_library_slerp_and_takes_the_short_way() {
     let mut rng = Rng(3);
     for _ in 0..10_000 {
         let (a, b, t) = (rng.quat(), rng.quat(), rng.uniform());
-        assert!(a.slerp_fast(b, t).angle_between(a.slerp(b, t)) < 1.5e-6);
+        assert!(a.slerp_fast(b, t).angle_between(a.slerp(b, t)) < 6e-7);
         // Shortest path: the same result for −b (up to sign).
         assert!(a.slerp_fast(-b, t).angle_between(a.slerp_fast(b, t)) < 1e-12);
     }

@@ -446,42 +446,37 @@ fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
 
 /// The weight of `Quaternion::slerp_fast` (interp.rs), lane by lane, with its coefficients.
 #[inline(always)]
-fn fast_weight<L: Lanes>(t: L, u: L) -> L {
-    let one = L::splat(L::S::ONE);
-    let t2 = t * t;
-    let c = |i: usize| {
-        (
-            L::splat(L::S::from_f64(crate::interp::FAST_ALPHA[i])),
-            L::splat(L::S::from_f64(crate::interp::FAST_BETA[i])),
-        )
-    };
-    let (a3, b3) = c(3);
-    let (a2, b2) = c(2);
-    let (a1, b1) = c(1);
-    let (a0, b0) = c(0);
-    let mut r = one + u * (a3 * t2 - b3);
-    r = one + u * (a2 * t2 - b2) * r;
-    r = one + u * (a1 * t2 - b1) * r;
-    r = one + u * (a0 * t2 - b0) * r;
-    t * r
+fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
+    let q = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_Q[i]));
+    let z = t * t * theta2;
+    let z2 = z * z;
+    t * ((L::splat(L::S::ONE) + q(0) * z) + z2 * (q(1) + q(2) * z))
 }
 
-/// `Quaternion::slerp_fast` of one group (never needs the scalar path).
+/// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
+/// lane by lane, θ² as `interp::fast_theta2`.
 #[inline(always)]
 fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     let one = L::splat(L::S::ONE);
+    let h = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_H[i]));
     let d = dot4(a, b);
-    let u = d.abs() - one;
-    let wa = fast_weight(one - t, u);
+    let x = d.abs();
+    let u = one - x;
+    let u2 = u * u;
+    let u3 = u2 * u;
+    let theta2 = u * (h(0) + h(1) * u) + u3 * ((h(2) + h(3) * u) + h(4) * u2);
+    let wa = fast_weight(one - t, theta2);
+    let wb = fast_weight(t, theta2);
     // copysign(weight, d)
-    let wb = fast_weight(t, u).abs().or(d.and(L::sign_bit()));
+    let wbs = wb.abs().or(d.and(L::sign_bit()));
+    let n2 = (wa * wa + wb * wb) + (wa * wb) * (x + x);
+    let inv = one / n2.sqrt();
     let q = [
-        a[0].mul_add(wa, b[0] * wb),
-        a[1].mul_add(wa, b[1] * wb),
-        a[2].mul_add(wa, b[2] * wb),
-        a[3].mul_add(wa, b[3] * wb),
+        a[0].mul_add(wa, b[0] * wbs),
+        a[1].mul_add(wa, b[1] * wbs),
+        a[2].mul_add(wa, b[2] * wbs),
+        a[3].mul_add(wa, b[3] * wbs),
     ];
-    let inv = one / dot4(q, q).sqrt();
     Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
 }
 
