@@ -5,6 +5,18 @@
 
 use crate::{Quaternion, Real, Vector3};
 
+/// −1 when `end` must be flipped onto `self`'s hemisphere (a·b < 0), else 1. A multiplier rather
+/// than a branch: on random inputs the branch is mispredicted half the time, which costs more
+/// than nlerp's arithmetic. (−x and x·(−1) are the same number, signed zeros included.)
+#[inline(always)]
+fn shortest_sign<T: Real>(d: T) -> T {
+    if d < T::ZERO {
+        T::NEG_ONE
+    } else {
+        T::ONE
+    }
+}
+
 impl<T: Real> Quaternion<T> {
     /// Normalized linear interpolation along the shortest path (flips `end` when the dot
     /// product is negative). Cheap, and the same curve as slerp with a distorted speed.
@@ -16,8 +28,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn nlerp(self, end: Self, t: T) -> Self {
-        let end = if self.dot(end) < T::ZERO { -end } else { end };
-        self.lerp(end, t).normalize()
+        self.lerp(end * shortest_sign(self.dot(end)), t).normalize()
     }
 
     /// Spherical linear interpolation along the shortest path (the paper's
@@ -41,8 +52,8 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn slerp(self, end: Self, t: T) -> Self {
         let d = self.dot(end);
-        let (end, d) = if d < T::ZERO { (-end, -d) } else { (end, d) };
-        self.slerp_unflipped(end, d, t)
+        let sign = shortest_sign(d);
+        self.slerp_unflipped(end * sign, d * sign, t)
     }
 
     /// Slerp without the sign flip: follows the great arc of S³ from `self` to `end` as given,
