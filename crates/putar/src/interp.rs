@@ -5,16 +5,20 @@
 
 use crate::{Quaternion, Real, Vector3};
 
-/// −1 when `end` must be flipped onto `self`'s hemisphere (a·b < 0), else 1. A multiplier rather
-/// than a branch: on random inputs the branch is mispredicted half the time, which costs more
-/// than nlerp's arithmetic. (−x and x·(−1) are the same number, signed zeros included.)
+/// a·b summed as (x x' + z z') + (y y' + w w'): one addition shorter than the left-to-right
+/// sum, and in the order the vector registers pair the lanes.
+#[inline(always)]
+fn dot_pairs<T: Real>(a: Quaternion<T>, b: Quaternion<T>) -> T {
+    (a.x * b.x + a.z * b.z) + (a.y * b.y + a.w * b.w)
+}
+
+/// −1 when `end` must be flipped onto `self`'s hemisphere (a·b < 0), else 1: a multiplier, not
+/// a branch, which random inputs would mispredict half the time. Adding +0 turns −0 into +0,
+/// so only a negative dot flips.
+/// (−x and x·(−1) are the same number, signed zeros included.)
 #[inline(always)]
 fn shortest_sign<T: Real>(d: T) -> T {
-    if d < T::ZERO {
-        T::NEG_ONE
-    } else {
-        T::ONE
-    }
+    T::ONE.copysign(d + T::ZERO)
 }
 
 impl<T: Real> Quaternion<T> {
@@ -28,7 +32,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn nlerp(self, end: Self, t: T) -> Self {
-        self.lerp(end * shortest_sign(self.dot(end)), t).normalize()
+        self.lerp(end * shortest_sign(dot_pairs(self, end)), t).normalize()
     }
 
     /// Spherical linear interpolation along the shortest path (the paper's
@@ -51,7 +55,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp(self, end: Self, t: T) -> Self {
-        let d = self.dot(end);
+        let d = dot_pairs(self, end);
         let sign = shortest_sign(d);
         self.slerp_unflipped(end * sign, d * sign, t)
     }
@@ -310,24 +314,33 @@ pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T>
 // ---------------------------------------------------------------------------------------------
 
 /// Coefficients of the fast slerp's two fitted polynomials (see [`Quaternion::slerp_fast`]):
-/// H(u) = u (h₀ + h₁u + h₂u² + h₃u³ + h₄u⁴) ≈ θ² for cos θ = 1 − u, and
+/// H(x) = h₀ + h₁x + … + h₅x⁵ ≈ θ² = acos² x for x = cos θ ∈ [0, 1], and
 /// Q(z) = 1 + q₁z + q₂z² + q₃z³ ≈ sin(√z)/√z. The pair has one redundant scale (H → λH with
-/// q_k → q_k/λᵏ gives the same slerp), fixed by q₁ = −1/6. Fitted together from their Taylor
-/// coefficients by iteratively reweighted least squares (a minimax fit) of the rotation-angle
-/// error over t ∈ [0, 1], cos θ ∈ [0, 1]; the fit moves them a little and cuts the error of the
-/// truncated series by two orders of magnitude.
-pub(crate) const FAST_H: [f64; 5] =
-    [2.001114491683607, 0.3217205856776125, 0.12837040920326775, -0.031106591573313507, 0.04709333236878751];
+/// q_k → q_k/λᵏ gives the same slerp), fixed by q₁ = −1/6. Fitted together, starting from the
+/// Taylor series of θ² in 1 − cos θ and of sin φ/φ, by iteratively reweighted least squares (a
+/// minimax fit) of the rotation-angle error over t ∈ [0, 1], cos θ ∈ [0, 1]; H was fitted in
+/// powers of 1 − x and expanded. The fit cuts the truncated series' error by two orders of
+/// magnitude. (h₀ ≈ π²/4: θ = π/2 at x = 0.)
+pub(crate) const FAST_H: [f64; 6] = [
+    2.4671922273599614,
+    -3.140707186199319,
+    0.9911255875354098,
+    -0.4748773665978888,
+    0.20436007027062406,
+    -0.04709333236878751,
+];
 pub(crate) const FAST_Q: [f64; 3] = [-1.0 / 6.0, 0.008312922453695082, -0.00018562377331940463];
 
-/// H(u) ≈ θ² = acos²(1 − u), u = 1 − |a·b| ∈ [0, 1] (shared by both weights). Written as
-/// u(h₀ + h₁u) + u³(h₂ + h₃u + h₄u²) so that the halves are computed in parallel.
+/// H(x) ≈ θ² = acos² x, x = |a·b| ∈ [0, 1] (shared by both weights), in Estrin's form
+/// (h₀ + h₁x) + x²(h₂ + h₃x) + x⁴(h₄ + h₅x): a short dependency chain. Near x = 1 the sum
+/// cancels to a few ulps of 3 rather than to 0, which moves the weights by far less than the
+/// fit's error (Q depends on θ² through z/6).
 #[inline(always)]
-fn fast_theta2<T: Real>(u: T) -> T {
+fn fast_theta2<T: Real>(x: T) -> T {
     let h = |i: usize| T::from_f64(FAST_H[i]);
-    let u2 = u * u;
-    let u3 = u2 * u;
-    u * (h(0) + h(1) * u) + u3 * ((h(2) + h(3) * u) + h(4) * u2)
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    ((h(0) + h(1) * x) + x2 * (h(2) + h(3) * x)) + x4 * (h(4) + h(5) * x)
 }
 
 /// t·Q(t²θ²) ≈ sin(tθ)/θ, proportional to slerp's weight sin(tθ)/sin θ (the common factor
@@ -344,12 +357,12 @@ impl<T: Real> Quaternion<T> {
     /// Slerp without trigonometry: slerp's weights sin((1−t)θ)/sin θ and sin(tθ)/sin θ up to a
     /// common factor, as t·Q(t²H(cos θ)) with two small fitted polynomials (H ≈ θ², degree 5;
     /// Q ≈ sin φ/φ in φ², degree 3; about 30 multiplications and additions in all, the two weights
-    /// independent), then one scalar square root and division to normalize. No branches; the
+    /// independent), then one scalar square root and a division to normalize. No branches; the
     /// shortest-path sign is a `copysign`. The weights fix where on the arc the result lies, the
     /// normalization its length. Shortest path like [`Quaternion::slerp`].
     ///
     /// **Accuracy (measured):** the rotation-angle error against an exact f64 slerp is at most
-    /// **4.8e-7 rad in f64 and 7.8e-7 rad in f32** over all pairs of unit quaternions and all
+    /// **4.8e-7 rad in f64 and 7.3e-7 rad in f32** over all pairs of unit quaternions and all
     /// t in [0, 1], the input rotation angle swept densely over [0, π] (test
     /// `tests/fast_slerp.rs` asserts ≤ 6e-7 and ≤ 1e-6 rad). The result is unit to
     /// rounding. t = 0 and t = 1 are not reproduced bit-exactly (within the same bound). Outside
@@ -367,15 +380,15 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp_fast(self, end: Self, t: T) -> Self {
-        let d = self.dot(end);
+        let d = dot_pairs(self, end);
         let x = d.abs();
-        let theta2 = fast_theta2(T::ONE - x);
+        let theta2 = fast_theta2(x);
         let wa = fast_weight(T::ONE - t, theta2);
         let wb = fast_weight(t, theta2);
         // The combination and its length are computed side by side: |wa a + wb b|² =
         // wa² + wb² + 2 wa wb |a·b| for unit a, b.
         let q = self * wa + end * wb.copysign(d);
         let n2 = (wa * wa + wb * wb) + (wa * wb) * (x + x);
-        q * (T::ONE / n2.sqrt())
+        q / n2.sqrt()
     }
 }

@@ -73,7 +73,7 @@ fn sweep(n_angle: usize, n_t: usize, seed: u64) -> (f64, f64, f64, f64) {
 fn error_bound_dense_sweep() {
     let (e64, n64, e32, n32) = sweep(5_000, 100, 1);
     println!("fast slerp max angle error: f64 {e64:e} rad, f32 {e32:e} rad; |norm-1|: {n64:e}, {n32:e}");
-    // Measured 4.79e-7 (f64) and 7.73e-7 (f32, the fit's error plus f32 rounding).
+    // Measured 4.79e-7 (f64) and 7.27e-7 (f32: the fit's error plus f32 rounding).
     assert!(e64 <= 6e-7, "f64 error {e64}");
     assert!(e32 <= 1e-6, "f32 error {e32}");
     assert!(n64 <= 1e-15 && n32 <= 3e-7, "not unit: {n64} {n32}");

@@ -461,10 +461,9 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     let h = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_H[i]));
     let d = dot4(a, b);
     let x = d.abs();
-    let u = one - x;
-    let u2 = u * u;
-    let u3 = u2 * u;
-    let theta2 = u * (h(0) + h(1) * u) + u3 * ((h(2) + h(3) * u) + h(4) * u2);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let theta2 = ((h(0) + h(1) * x) + x2 * (h(2) + h(3) * x)) + x4 * (h(4) + h(5) * x);
     let wa = fast_weight(one - t, theta2);
     let wb = fast_weight(t, theta2);
     // copysign(weight, d)
