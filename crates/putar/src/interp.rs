@@ -12,15 +12,6 @@ fn dot_pairs<T: Real>(a: Quaternion<T>, b: Quaternion<T>) -> T {
     (a.x * b.x + a.z * b.z) + (a.y * b.y + a.w * b.w)
 }
 
-/// −1 when `end` must be flipped onto `self`'s hemisphere (a·b < 0), else 1: a multiplier, not
-/// a branch, which random inputs would mispredict half the time. Adding +0 turns −0 into +0,
-/// so only a negative dot flips.
-/// (−x and x·(−1) are the same number, signed zeros included.)
-#[inline(always)]
-fn shortest_sign<T: Real>(d: T) -> T {
-    T::ONE.copysign(d + T::ZERO)
-}
-
 impl<T: Real> Quaternion<T> {
     /// Normalized linear interpolation along the shortest path (flips `end` when the dot
     /// product is negative). Cheap, and the same curve as slerp with a distorted speed.
@@ -32,7 +23,10 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn nlerp(self, end: Self, t: T) -> Self {
-        self.lerp(end * shortest_sign(dot_pairs(self, end)), t).normalize()
+        // A branch, not a ±1 multiplier: predicted on coherent (or the benchmark's repeated)
+        // inputs, where the multiplier measured ~15% slower for lengthening the dependency chain.
+        let end = if self.dot(end) < T::ZERO { -end } else { end };
+        self.lerp(end, t).normalize()
     }
 
     /// Spherical linear interpolation along the shortest path (the paper's
@@ -55,9 +49,9 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp(self, end: Self, t: T) -> Self {
-        let d = dot_pairs(self, end);
-        let sign = shortest_sign(d);
-        self.slerp_unflipped(end * sign, d * sign, t)
+        let d = self.dot(end);
+        let (end, d) = if d < T::ZERO { (-end, -d) } else { (end, d) };
+        self.slerp_unflipped(end, d, t)
     }
 
     /// Slerp without the sign flip: follows the great arc of S³ from `self` to `end` as given,
@@ -316,11 +310,11 @@ pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T>
 /// Coefficients of the fast slerp's two fitted polynomials (see [`Quaternion::slerp_fast`]):
 /// H(x) = h₀ + h₁x + … + h₅x⁵ ≈ θ² = acos² x for x = cos θ ∈ [0, 1], and
 /// Q(z) = 1 + q₁z + q₂z² + q₃z³ ≈ sin(√z)/√z. The pair has one redundant scale (H → λH with
-/// q_k → q_k/λᵏ gives the same slerp), fixed by q₁ = −1/6. Fitted together, starting from the
-/// Taylor series of θ² in 1 − cos θ and of sin φ/φ, by iteratively reweighted least squares (a
-/// minimax fit) of the rotation-angle error over t ∈ [0, 1], cos θ ∈ [0, 1]; H was fitted in
-/// powers of 1 − x and expanded. The fit cuts the truncated series' error by two orders of
-/// magnitude. (h₀ ≈ π²/4: θ = π/2 at x = 0.)
+/// q_k → q_k/λᵏ gives the same slerp), fixed by q₁ = −1/6. Fitted together by iteratively
+/// reweighted least squares (a minimax fit) of the rotation-angle error over t ∈ [0, 1],
+/// cos θ ∈ [0, 1], starting from a plain least-squares fit of θ² and the Taylor coefficients of
+/// sin φ/φ (1/120, −1/5040, which q₂, q₃ stay close to); H was fitted in powers of 1 − x and
+/// expanded. (h₀ ≈ π²/4: θ = π/2 at x = 0.)
 pub(crate) const FAST_H: [f64; 6] = [
     2.4671922273599614,
     -3.140707186199319,
