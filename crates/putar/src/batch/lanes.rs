@@ -450,7 +450,7 @@ fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
     let q = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_Q[i]));
     let z = t * t * theta2;
     let z2 = z * z;
-    t * ((L::splat(L::S::ONE) + q(0) * z) + z2 * (q(1) + q(2) * z))
+    t * z2.mul_add(z.mul_add(q(2), q(1)), z.mul_add(q(0), L::splat(L::S::ONE)))
 }
 
 /// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
@@ -463,12 +463,12 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     let x = d.abs();
     let x2 = x * x;
     let x4 = x2 * x2;
-    let theta2 = ((h(0) + h(1) * x) + x2 * (h(2) + h(3) * x)) + x4 * (h(4) + h(5) * x);
+    let theta2 = x4.mul_add(x.mul_add(h(5), h(4)), x2.mul_add(x.mul_add(h(3), h(2)), x.mul_add(h(1), h(0))));
     let wa = fast_weight(one - t, theta2);
     let wb = fast_weight(t, theta2);
     // copysign(weight, d)
     let wbs = wb.abs().or(d.and(L::sign_bit()));
-    let n2 = (wa * wa + wb * wb) + (wa * wb) * (x + x);
+    let n2 = wa.mul_add(wa, wb.mul_add(wb, (wa * wb) * (x + x)));
     let inv = one / n2.sqrt();
     let q = [
         a[0].mul_add(wa, b[0] * wbs),
