@@ -713,7 +713,7 @@ fn main() {
     let _ = writeln!(
         md,
         "Each cell: max / 99.9th percentile. \"putar fast slerp\" is `Quaternion::slerp_fast` (trig-free, \
-         documented bound 1.6e-6 rad), shown on the slerp rows only; putar's most-accurate comparisons \
+         documented bound 7.3e-7 rad in f32), shown on the slerp rows only; putar's most-accurate comparisons \
          below use exact putar.\n"
     );
     let _ = writeln!(md, "| operation | inputs | metric | {} |", LIBS.join(" | "));

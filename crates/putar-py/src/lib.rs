@@ -1100,7 +1100,7 @@ fn quats_to_engine_euler<'py>(
 // Animation extras: pairwise (fast) slerp, squad / C² B-spline through keys, glTF tracks.
 
 /// Pairwise shortest-path slerp of a (na, 4) and b (nb, 4) at t (nt,), each count 1 or n;
-/// `fast` uses the core's trig-free `slerp_fast` (max error ~1.3e-6 rad).
+/// `fast` uses the core's trig-free `slerp_fast` (max error ~4.8e-7 rad in f64).
 #[pyfunction]
 fn slerp_pairs<'py>(
     py: Python<'py>,

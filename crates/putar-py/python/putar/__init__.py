@@ -915,7 +915,7 @@ def as_engine_euler(rotation, engine, order=None):
 def slerp(a, b, t, *, fast=False):
     """Pairwise shortest-path slerp between rotations ``a`` and ``b`` at fractions ``t``
     (each broadcast: one item or N). ``fast=True`` uses the core's trig-free polynomial slerp
-    (max error about 1.3e-6 rad, several times cheaper)."""
+    (max error about 4.8e-7 rad, several times cheaper)."""
     qa, _, sa = _quats_of(a)
     qb, _, sb = _quats_of(b)
     tt = _f64(t)
