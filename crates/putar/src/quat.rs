@@ -202,16 +202,14 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn normalize(self) -> Self {
-        let n2 = self.length_squared();
-        if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
-            self * (T::ONE / n2.sqrt())
-        } else {
-            self.normalize_rescaled()
+        match T::quat_normalize_in_range(self.to_array()) {
+            Some(r) => Self::from_array(r),
+            None => self.normalize_rescaled(),
         }
     }
 
     #[cold]
-    fn normalize_rescaled(self) -> Self {
+    pub(crate) fn normalize_rescaled(self) -> Self {
         let m = self.max_abs();
         if m == T::ZERO || !m.is_finite() {
             // 0/0 gives NaN, which is the documented result for zero or non-finite input.
@@ -309,16 +307,14 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn inverse(self) -> Self {
-        let n2 = self.length_squared();
-        if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
-            self.conjugate() * (T::ONE / n2)
-        } else {
-            self.inverse_rescaled()
+        match T::quat_inverse_in_range(self.to_array()) {
+            Some(r) => Self::from_array(r),
+            None => self.inverse_rescaled(),
         }
     }
 
     #[cold]
-    fn inverse_rescaled(self) -> Self {
+    pub(crate) fn inverse_rescaled(self) -> Self {
         let m = self.max_abs();
         if m == T::ZERO || !m.is_finite() {
             return self.conjugate() / self.length_squared();
@@ -602,6 +598,32 @@ impl<T: Real> Mul for Quaternion<T> {
     #[inline(always)]
     fn mul(self, b: Self) -> Self {
         Self::from_array(T::hamilton_product(self.to_array(), b.to_array()))
+    }
+}
+
+/// Hot path of the inverse in the generic (f64) form: q̄ · (1/‖q‖²), one division; `None`
+/// outside the range where ‖q‖² neither overflows nor underflows. (f32 divides each component
+/// instead, see `simd.rs`: in SIMD that costs the same.)
+#[inline(always)]
+pub(crate) fn inverse_in_range_scalar<T: Real>(q: [T; 4]) -> Option<[T; 4]> {
+    let q = Quaternion::from_array(q);
+    let n2 = q.length_squared();
+    if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
+        Some((q.conjugate() * (T::ONE / n2)).to_array())
+    } else {
+        None
+    }
+}
+
+/// Hot path of normalize in the generic (f64) form: q · (1/‖q‖); `None` as for the inverse.
+#[inline(always)]
+pub(crate) fn normalize_in_range_scalar<T: Real>(q: [T; 4]) -> Option<[T; 4]> {
+    let q = Quaternion::from_array(q);
+    let n2 = q.length_squared();
+    if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
+        Some((q * (T::ONE / n2.sqrt())).to_array())
+    } else {
+        None
     }
 }
 

@@ -138,6 +138,19 @@ pub trait Real:
     fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
         crate::quat::hamilton_product_scalar(a, b)
     }
+    /// The hot path of [`crate::Quaternion::inverse`]: q̄/‖q‖², or `None` when ‖q‖² is
+    /// outside the range where it neither overflows nor underflows (then the caller rescales).
+    #[doc(hidden)]
+    #[inline(always)]
+    fn quat_inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
+        crate::quat::inverse_in_range_scalar(q)
+    }
+    /// The hot path of [`crate::Quaternion::normalize`], `None` as for the inverse.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn quat_normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
+        crate::quat::normalize_in_range_scalar(q)
+    }
 }
 
 macro_rules! impl_real {
@@ -273,6 +286,14 @@ macro_rules! impl_real {
             #[inline(always)]
             fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
                 <$t as crate::simd::SingleOps>::hamilton_product(a, b)
+            }
+            #[inline(always)]
+            fn quat_inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
+                <$t as crate::simd::SingleOps>::inverse_in_range(q)
+            }
+            #[inline(always)]
+            fn quat_normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
+                <$t as crate::simd::SingleOps>::normalize_in_range(q)
             }
         }
     };

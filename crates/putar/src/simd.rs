@@ -6,6 +6,12 @@
 /// Per-precision single-operation kernels behind [`crate::Real`]'s hidden hooks.
 pub(crate) trait SingleOps: Sized {
     fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4];
+    /// q̄ / ‖q‖², or `None` when ‖q‖² is outside (TINY_SQUARED, HUGE_SQUARED) or NaN (the
+    /// caller then takes its rescaling cold path). A kernel may also handle the whole range
+    /// itself and always return `Some` (the x86-64 f32 one does).
+    fn inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
+    /// q / ‖q‖, or `None` as for [`SingleOps::inverse_in_range`].
+    fn normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
 }
 
 impl SingleOps for f64 {
@@ -13,6 +19,54 @@ impl SingleOps for f64 {
     fn hamilton_product(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
         crate::quat::hamilton_product_scalar(a, b)
     }
+    #[inline(always)]
+    fn inverse_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
+        crate::quat::inverse_in_range_scalar(q)
+    }
+    #[inline(always)]
+    fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
+        crate::quat::normalize_in_range_scalar(q)
+    }
+}
+
+/// The f32 reference of the inverse and normalize kernels: ‖q‖² summed pairwise as
+/// (x² + y²) + (z² + w²) (the order of a two-step horizontal add), then one division per
+/// component, which rounds once (more accurate than multiplying by a rounded reciprocal, and
+/// as fast in SIMD, where four divisions cost one).
+#[inline(always)]
+fn norm2_pairwise_f32(q: [f32; 4]) -> f32 {
+    let [x, y, z, w] = q;
+    (x * x + y * y) + (z * z + w * w)
+}
+
+/// n2 in (1e-30, 1e30): one unsigned compare of the bits (negative and NaN bit patterns are
+/// above 1e30's, so they fail too).
+#[inline(always)]
+fn in_range_f32(n2: f32) -> bool {
+    const LO: u32 = 1e-30f32.to_bits() + 1;
+    const HI: u32 = 1e30f32.to_bits();
+    n2.to_bits().wrapping_sub(LO) < HI - LO
+}
+
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn inverse_in_range_f32_ref(q: [f32; 4]) -> Option<[f32; 4]> {
+    let n2 = norm2_pairwise_f32(q);
+    if !in_range_f32(n2) {
+        return None;
+    }
+    Some([-q[0] / n2, -q[1] / n2, -q[2] / n2, q[3] / n2])
+}
+
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+#[inline(always)]
+fn normalize_in_range_f32_ref(q: [f32; 4]) -> Option<[f32; 4]> {
+    let n2 = norm2_pairwise_f32(q);
+    if !in_range_f32(n2) {
+        return None;
+    }
+    let n = crate::Real::sqrt(n2);
+    Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
 }
 
 #[cfg(not(target_arch = "x86_64"))]
@@ -20,6 +74,29 @@ impl SingleOps for f32 {
     #[inline(always)]
     fn hamilton_product(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
         crate::quat::hamilton_product_scalar(a, b)
+    }
+    #[inline(always)]
+    fn inverse_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
+        inverse_in_range_f32_ref(q)
+    }
+    #[inline(always)]
+    fn normalize_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
+        normalize_in_range_f32_ref(q)
+    }
+}
+
+/// ‖q‖² of the loaded quaternion in all four lanes, summed as in [`norm2_pairwise_f32`].
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn norm2_splat(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    // SAFETY: SSE is part of the x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        let sq = _mm_mul_ps(v, v);
+        // (x² + y², y² + x², z² + w², w² + z²): the two halves are each summed in all lanes.
+        let t = _mm_add_ps(sq, _mm_shuffle_ps::<0b10_11_00_01>(sq, sq));
+        // Swap the halves and add: every lane is (x² + y²) + (z² + w²) (addition commutes).
+        _mm_add_ps(t, _mm_shuffle_ps::<0b01_00_11_10>(t, t))
     }
 }
 
@@ -57,12 +134,135 @@ impl SingleOps for f32 {
             out
         }
     }
+
+    #[inline(always)]
+    fn inverse_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
+        Some(quat_inverse_sse(q))
+    }
+
+    #[inline(always)]
+    fn normalize_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
+        Some(quat_normalize_sse(q))
+    }
+}
+
+/// The whole f32 inverse (hot path inline, rescaling cold path out of line). The cold path
+/// takes and returns `__m128` through the C ABI, where it travels in xmm0: so the two paths
+/// meet in a register and the hot path does not round-trip the result through the stack.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn quat_inverse_sse(q: [f32; 4]) -> [f32; 4] {
+    // SAFETY: SSE is x86-64 baseline; `q` and `out` are 16 readable/writable bytes and the
+    // load and store are unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let v = _mm_loadu_ps(q.as_ptr());
+        let n2 = norm2_splat(v);
+        let r = if in_range_f32(_mm_cvtss_f32(n2)) {
+            _mm_div_ps(_mm_xor_ps(v, _mm_set_ps(0.0, -0.0, -0.0, -0.0)), n2)
+        } else {
+            inverse_cold(v)
+        };
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), r);
+        out
+    }
+}
+
+/// The whole f32 normalize, laid out as [`quat_inverse_sse`].
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn quat_normalize_sse(q: [f32; 4]) -> [f32; 4] {
+    // SAFETY: as in `quat_inverse_sse`.
+    unsafe {
+        use core::arch::x86_64::*;
+        let v = _mm_loadu_ps(q.as_ptr());
+        let n2 = norm2_splat(v);
+        let r =
+            if in_range_f32(_mm_cvtss_f32(n2)) { _mm_div_ps(v, _mm_sqrt_ps(n2)) } else { normalize_cold(v) };
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), r);
+        out
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn m128_to_array(v: core::arch::x86_64::__m128) -> [f32; 4] {
+    let mut out = [0.0f32; 4];
+    // SAFETY: SSE is x86-64 baseline; `out` is 16 writable bytes, the store is unaligned.
+    unsafe { core::arch::x86_64::_mm_storeu_ps(out.as_mut_ptr(), v) };
+    out
+}
+
+#[cfg(target_arch = "x86_64")]
+fn array_to_m128(a: [f32; 4]) -> core::arch::x86_64::__m128 {
+    // SAFETY: SSE is x86-64 baseline; `a` is 16 readable bytes, the load is unaligned.
+    unsafe { core::arch::x86_64::_mm_loadu_ps(a.as_ptr()) }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[cold]
+#[inline(never)]
+#[allow(improper_ctypes_definitions)] // only called from Rust, for the xmm0 calling convention
+extern "C" fn inverse_cold(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    array_to_m128(crate::Quaternion::from_array(m128_to_array(v)).inverse_rescaled().to_array())
+}
+
+#[cfg(target_arch = "x86_64")]
+#[cold]
+#[inline(never)]
+#[allow(improper_ctypes_definitions)] // only called from Rust, for the xmm0 calling convention
+extern "C" fn normalize_cold(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    array_to_m128(crate::Quaternion::from_array(m128_to_array(v)).normalize_rescaled().to_array())
 }
 
 #[cfg(test)]
 mod tests {
-    use super::SingleOps;
+    use super::{inverse_in_range_f32_ref, normalize_in_range_f32_ref, SingleOps};
     use crate::quat::hamilton_product_scalar;
+    use crate::Quat;
+
+    fn same_bits(a: [f32; 4], b: [f32; 4]) -> bool {
+        (0..4).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
+    }
+
+    /// The SIMD inverse and normalize (hot path and cold path) equal the scalar reference bit
+    /// for bit: its hot formula where ‖q‖² is in range, the rescaling path elsewhere (zero,
+    /// subnormal, huge, NaN and infinite norms).
+    #[test]
+    fn inverse_and_normalize_match_reference_bitwise() {
+        let specials = [0.0f32, -0.0, 1.0, -1.0, 0.5, 1e-40, 1e-16, 3e15, -3e38, f32::INFINITY, f32::NAN];
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            if state % 7 == 0 {
+                specials[(state >> 8) as usize % specials.len()]
+            } else {
+                // Magnitudes 2^-20 … 2^20 so both range bounds are crossed.
+                let m = ((state >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+                m * f32::from_bits((((state >> 8) % 41) as u32 + 107) << 23)
+            }
+        };
+        let (mut hot, mut cold) = (0, 0);
+        for _ in 0..200_000 {
+            let q = [next(), next(), next(), next()];
+            let quat = Quat::from_array(q);
+            let inv_ref = inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
+            let norm_ref =
+                normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
+            let (i, n) = (quat.inverse().to_array(), quat.normalize().to_array());
+            assert!(same_bits(i, inv_ref), "inverse of {q:?}: {i:?}, reference {inv_ref:?}");
+            assert!(same_bits(n, norm_ref), "normalize of {q:?}: {n:?}, reference {norm_ref:?}");
+            if inverse_in_range_f32_ref(q).is_some() {
+                hot += 1;
+            } else {
+                cold += 1;
+            }
+        }
+        assert!(hot > 10_000 && cold > 10_000, "hot {hot}, cold {cold}: both paths must be exercised");
+    }
 
     /// The SIMD product equals the scalar reference bit for bit, specials included.
     #[test]
