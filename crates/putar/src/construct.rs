@@ -57,6 +57,54 @@ fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
     (w * factor).cast::<T>()
 }
 
+/// Below this cosine (about 171.9° apart) from-to takes the careful path: the plain formulas
+/// lose accuracy there in proportion to 1/sin of the angle.
+pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
+
+/// The from-to fast path, the reference for the SIMD form: `None` for the careful path
+/// (d < −0.99 |a||b|, or |a|²|b|² outside `[lo, hi]`, which also catches zero and non-finite
+/// input).
+///
+/// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²): q ∝ (c, n + d) for d ≥ 0, and for d < 0
+/// the same scalar part without the cancellation, |c|²/(n − d) (Lagrange: |c|² = n² − d²).
+/// Branch-free between the two. Sums run in the order of the SIMD horizontal adds:
+/// (x₀ + x₂) + x₁ for the dot products, (x² + y²) + (z² + w²) for the final norm.
+#[inline(always)]
+pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
+    let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let (aa, d, bb, k2) = (dot(a, a), dot(a, b), dot(b, b), dot(c, c));
+    let p = aa * bb;
+    if !(p > lo && p < hi) {
+        return None;
+    }
+    let nn = p.sqrt();
+    if d < nn * T::from_f64(FROM_TO_CAREFUL_COS) {
+        return None;
+    }
+    let m = nn + d.abs();
+    let w = select(d < T::ZERO, k2 / m, m);
+    let q = [c[0], c[1], c[2], w];
+    let n2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]);
+    let n = n2.sqrt();
+    Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
+}
+
+/// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
+/// the inlined fast path never has to spill its inputs to the stack for this (rare) call.
+#[cold]
+#[inline(never)]
+extern "C" fn from_to_careful_c<T: Real>(ax: T, ay: T, az: T, bx: T, by: T, bz: T) -> Quaternion<T> {
+    Quaternion::from_to_careful(Vector3::new(ax, ay, az), Vector3::new(bx, by, bz))
+}
+
+/// `if cond { a } else { b }` without a branch (the condition is a coin flip for random input).
+#[inline(always)]
+fn select<T: Real>(cond: bool, a: T, b: T) -> T {
+    let mask = (cond as u64).wrapping_neg();
+    T::from_bits_u64((a.to_bits_u64() & mask) | (b.to_bits_u64() & !mask))
+}
+
 impl<T: Real> Quaternion<T> {
     /// The rotation whose matrix has the given columns: it maps +X, +Y, +Z to `x`, `y`, `z`.
     /// Precondition: the three form a right-handed orthonormal basis.
@@ -123,11 +171,12 @@ impl<T: Real> Quaternion<T> {
     /// finite magnitude works (huge or tiny inputs are rescaled by powers of two on a cold path).
     ///
     /// Exact for parallel vectors (identity); for exactly opposite vectors a 180° turn about
-    /// `from.any_orthonormal()`. Near-opposite vectors stay accurate: the cross product is
-    /// computed with one rounding and the scalar part as |a×b|²/(|a||b| − a·b), which avoids
-    /// the cancellation in |a||b| + a·b (within 1e-6 rad in f32 for vectors 1e-7 rad from
-    /// antiparallel). Precondition: both non-zero and finite (see
-    /// [`Quaternion::try_from_to_rotation`]).
+    /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b), with the scalar
+    /// part written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without a
+    /// branch. Vectors more than about 172° apart take a careful path: the cross product with
+    /// one rounding (f32 inputs in f64; Dekker products for f64), so near-opposite vectors stay
+    /// accurate (within 1e-6 rad in f32 for vectors 1e-7 rad from antiparallel).
+    /// Precondition: both non-zero and finite (see [`Quaternion::try_from_to_rotation`]).
     ///
     /// ```
     /// use putar::{Quat, Vec3};
@@ -138,6 +187,16 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
+        match T::from_to_fast(from.to_array(), to.to_array()) {
+            Some(q) => Self::from_array(q),
+            None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
+        }
+    }
+
+    /// The rare inputs the fast path leaves out: nearly opposite directions, magnitudes whose
+    /// squares would overflow or underflow, zero or non-finite vectors.
+    #[inline(always)]
+    fn from_to_careful(from: Vector3<T>, to: Vector3<T>) -> Self {
         if core::mem::size_of::<T>() == 4 {
             // f32 input squared twice still fits f64's range: no rescaling needed.
             return Self::from_to_wide(from, to);

@@ -138,6 +138,19 @@ pub trait Real:
     fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
         crate::quat::hamilton_product_scalar(a, b)
     }
+    /// The IEEE bits, zero-extended to 64 (for branch-free selects).
+    #[doc(hidden)]
+    fn to_bits_u64(self) -> u64;
+    /// Inverse of [`Real::to_bits_u64`] (the high bits are ignored for `f32`).
+    #[doc(hidden)]
+    fn from_bits_u64(bits: u64) -> Self;
+    /// The hot path of [`crate::Quaternion::from_to_rotation`] on `[x, y, z]` arrays, giving
+    /// `[x, y, z, w]`, or `None` for the careful path.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
+        crate::construct::from_to_fast_ref(a, b, Self::TINY_SQUARED, Self::HUGE_SQUARED)
+    }
     /// The hot path of [`crate::Quaternion::inverse`]: q̄/‖q‖², or `None` when ‖q‖² is
     /// outside the range where it neither overflows nor underflows (then the caller rescales).
     #[doc(hidden)]
@@ -286,6 +299,18 @@ macro_rules! impl_real {
             #[inline(always)]
             fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
                 <$t as crate::simd::SingleOps>::hamilton_product(a, b)
+            }
+            #[inline(always)]
+            fn to_bits_u64(self) -> u64 {
+                self.to_bits() as u64
+            }
+            #[inline(always)]
+            fn from_bits_u64(bits: u64) -> Self {
+                <$t>::from_bits(bits as _)
+            }
+            #[inline(always)]
+            fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
+                <$t as crate::simd::SingleOps>::from_to_fast(a, b)
             }
             #[inline(always)]
             fn quat_inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
