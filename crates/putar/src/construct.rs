@@ -83,8 +83,10 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> O
         return None;
     }
     let m = nn + d.abs();
-    let w = select(d < T::ZERO, k2 / m, m);
-    let q = [c[0], c[1], c[2], w];
+    // d ≥ 0: (c, m); d < 0: the same rotation scaled by m, (c·m, |c|²), no division.
+    let neg = d < T::ZERO;
+    let (g, h) = (select(neg, m, T::ONE), select(neg, k2, m));
+    let q = [c[0] * g, c[1] * g, c[2] * g, h];
     let n2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]);
     let n = n2.sqrt();
     Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])

@@ -198,8 +198,9 @@ fn from_to_sse(
         let a_yzx = _mm_shuffle_ps::<0b11_00_10_01>(va, va);
         let b_yzx = _mm_shuffle_ps::<0b11_00_10_01>(vb, vb);
         let t = _mm_sub_ps(_mm_mul_ps(va, b_yzx), _mm_mul_ps(a_yzx, vb)); // (cz, cx, cy, 0)
-        let c = _mm_shuffle_ps::<0b11_00_10_01>(t, t); // (cx, cy, cz, 0)
-                                                       // Four dot products at once (a 4×4 transpose-and-add): (|a|², a·b, |b|², |c|²).
+                                                                          // (cx, cy, cz, 0)
+        let c = _mm_shuffle_ps::<0b11_00_10_01>(t, t);
+        // Four dot products at once (a 4×4 transpose-and-add): (|a|², a·b, |b|², |c|²).
         let (aa, ab, bb, cc) = (_mm_mul_ps(va, va), _mm_mul_ps(va, vb), _mm_mul_ps(vb, vb), _mm_mul_ps(c, c));
         let s1 = _mm_add_ps(_mm_unpacklo_ps(aa, ab), _mm_unpackhi_ps(aa, ab));
         let s2 = _mm_add_ps(_mm_unpacklo_ps(bb, cc), _mm_unpackhi_ps(bb, cc));
@@ -216,12 +217,12 @@ fn from_to_sse(
             return None;
         }
         let m = _mm_add_ps(nn, _mm_andnot_ps(_mm_set1_ps(-0.0), d));
-        let w2 = _mm_div_ps(r, m); // lane 3: |c|² / m
         let neg = _mm_cmplt_ps(d, _mm_setzero_ps());
-        let w = _mm_or_ps(_mm_and_ps(neg, w2), _mm_andnot_ps(neg, m));
-        // (cx, cy, cz, w): lane 3 of c is +0, so OR-ing in lane 3 of w inserts it.
+        let g = _mm_or_ps(_mm_and_ps(neg, m), _mm_andnot_ps(neg, _mm_set1_ps(1.0)));
+        let h = _mm_or_ps(_mm_and_ps(neg, r), _mm_andnot_ps(neg, m)); // lane 3: |c|² or m
+                                                                      // (cx·g, cy·g, cz·g, h): lane 3 of c·g is +0, so OR-ing in lane 3 of h inserts it.
         let lane3 = _mm_castsi128_ps(_mm_set_epi32(-1, 0, 0, 0));
-        let q = _mm_or_ps(c, _mm_and_ps(w, lane3));
+        let q = _mm_or_ps(_mm_mul_ps(c, g), _mm_and_ps(h, lane3));
         Some(_mm_div_ps(q, _mm_sqrt_ps(norm2_splat(q))))
     }
 }
