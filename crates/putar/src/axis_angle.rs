@@ -94,7 +94,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn angle(self) -> T {
-        T::TWO * self.xyz().length().atan2(self.w.abs())
+        T::TWO * self.xyz().length().atan2_fast(self.w.abs())
     }
 
     /// Unit rotation axis, oriented so the angle is in [0, π]; +X for the identity
@@ -120,13 +120,15 @@ impl<T: Real> Quaternion<T> {
     /// let (axis, angle) = DQuat::from_axis_angle(DVec3::Z, 4.0).to_axis_angle();
     /// assert!(axis.abs_diff_eq(-DVec3::Z, 1e-15) && (angle - (std::f64::consts::TAU - 4.0)).abs() < 1e-14);
     /// ```
+    #[inline]
     pub fn to_axis_angle(self) -> (Vector3<T>, T) {
-        let q = if self.w < T::ZERO { -self } else { self };
+        // The sign of w is a coin flip for random input: flip by multiplying, not branching.
+        let q = self * self.w.select_lt(T::ZERO, T::NEG_ONE, T::ONE);
         let v = q.xyz();
         let n2 = v.length_squared();
         if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
             let n = n2.sqrt();
-            return (v * (T::ONE / n), T::TWO * n.atan2(q.w));
+            return (v * (T::ONE / n), T::TWO * n.atan2_fast(q.w));
         }
         Self::to_axis_angle_rescaled(q)
     }

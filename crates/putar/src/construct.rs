@@ -84,8 +84,7 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> O
     }
     let m = nn + d.abs();
     // d ≥ 0: (c, m); d < 0: the same rotation scaled by m, (c·m, |c|²), no division.
-    let neg = d < T::ZERO;
-    let (g, h) = (select(neg, m, T::ONE), select(neg, k2, m));
+    let (g, h) = (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m));
     let q = [c[0] * g, c[1] * g, c[2] * g, h];
     let n2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]);
     let n = n2.sqrt();
@@ -98,13 +97,6 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> O
 #[inline(never)]
 extern "C" fn from_to_careful_c<T: Real>(ax: T, ay: T, az: T, bx: T, by: T, bz: T) -> Quaternion<T> {
     Quaternion::from_to_careful(Vector3::new(ax, ay, az), Vector3::new(bx, by, bz))
-}
-
-/// `if cond { a } else { b }` without a branch (the condition is a coin flip for random input).
-#[inline(always)]
-fn select<T: Real>(cond: bool, a: T, b: T) -> T {
-    let mask = (cond as u64).wrapping_neg();
-    T::from_bits_u64((a.to_bits_u64() & mask) | (b.to_bits_u64() & !mask))
 }
 
 impl<T: Real> Quaternion<T> {

@@ -455,17 +455,17 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
         return decompose_rescaled::<T, I, J, K>(q, intrinsic);
     }
     // β = 2 atan2(|(c, d)|, |(a, b)|) ∈ [0, π]: accurate everywhere, unlike acos/asin.
-    let beta = T::TWO * ncd.sqrt().atan2(nab.sqrt());
+    let beta = T::TWO * ncd.sqrt().atan2_fast(nab.sqrt());
     let eps = EulerSeq::gimbal_threshold::<T>();
     let lock_zero = beta <= eps;
     let lock_pi = beta >= T::PI - eps;
     let (first, third) = if !(lock_zero || lock_pi) {
         // α = hs + hd and γ' = hs − hd with hs = arg(a + ib), hd = arg(c + id): the
         // arguments of (a + ib)(c ± id), already in (−π, π].
-        ((a * d + b * c).atan2(a * c - b * d), (b * c - a * d).atan2(a * c + b * d))
+        ((a * d + b * c).atan2_fast(a * c - b * d), (b * c - a * d).atan2_fast(a * c + b * d))
     } else {
-        let half_sum = b.atan2(a);
-        let half_diff = d.atan2(c);
+        let half_sum = b.atan2_fast(a);
+        let half_diff = d.atan2_fast(c);
         if intrinsic {
             // Output third angle (γ) is 0: α carries α ± γ.
             (wrap_pi(T::TWO * if lock_zero { half_sum } else { half_diff }), T::ZERO)

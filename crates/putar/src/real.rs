@@ -138,6 +138,22 @@ pub trait Real:
     fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
         crate::quat::hamilton_product_scalar(a, b)
     }
+    /// Four-quadrant arc tangent for the hot paths (axis–angle, Euler angles): `f32` evaluates
+    /// its own polynomial in `f64` (error ≤ 0.5 ulp + 1e-10 relative, no library call); `f64`
+    /// is [`Real::atan2`]. Arguments finite or NaN (NaN propagates); ±0 signs as IEEE atan2.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn atan2_fast(self, x: Self) -> Self {
+        self.atan2(x)
+    }
+    /// `if self < y { a } else { b }` without a branch, for comparisons that are coin flips on
+    /// random input (on x86-64 an SSE compare mask: the compiler turns scalar selects into
+    /// branches).
+    #[doc(hidden)]
+    #[inline(always)]
+    fn select_lt(self, y: Self, a: Self, b: Self) -> Self {
+        select(self < y, a, b)
+    }
     /// The IEEE bits, zero-extended to 64 (for branch-free selects).
     #[doc(hidden)]
     fn to_bits_u64(self) -> u64;
@@ -301,6 +317,14 @@ macro_rules! impl_real {
                 <$t as crate::simd::SingleOps>::hamilton_product(a, b)
             }
             #[inline(always)]
+            fn atan2_fast(self, x: Self) -> Self {
+                atan2_fast_impl!($t, self, x)
+            }
+            #[inline(always)]
+            fn select_lt(self, y: Self, a: Self, b: Self) -> Self {
+                <$t as crate::simd::SingleOps>::select_lt(self, y, a, b)
+            }
+            #[inline(always)]
             fn to_bits_u64(self) -> u64 {
                 self.to_bits() as u64
             }
@@ -322,6 +346,84 @@ macro_rules! impl_real {
             }
         }
     };
+}
+
+macro_rules! atan2_fast_impl {
+    (f32, $y:expr, $x:expr) => {
+        crate::simd::atan2_f32($y, $x)
+    };
+    (f64, $y:expr, $x:expr) => {
+        <f64 as Real>::atan2($y, $x)
+    };
+}
+
+/// `if cond { a } else { b }` without a branch, for conditions that are coin flips on random
+/// input (a mispredicted branch costs more than computing both sides).
+#[inline(always)]
+pub(crate) fn select<T: Real>(cond: bool, a: T, b: T) -> T {
+    let mask = (cond as u64).wrapping_neg();
+    T::from_bits_u64((a.to_bits_u64() & mask) | (b.to_bits_u64() & !mask))
+}
+
+/// `if c { a } else { b }` on f64 bits (the conditions below are coin flips for random input).
+#[inline(always)]
+fn sel64(c: bool, a: f64, b: f64) -> f64 {
+    let m = (c as u64).wrapping_neg();
+    f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+}
+
+/// Coefficients of atan t ≈ t·P(t²) on |t| ≤ tan(π/8), fitted here (weighted least squares on
+/// Chebyshev nodes, reweighted toward equal ripple) to atan t / t: relative error below 7.5e-13.
+pub(crate) const ATAN_C: [f64; 8] = [
+    0.999_999_999_999_295_2,
+    -0.333_333_332_798_079_2,
+    0.199_999_933_216_226_06,
+    -0.142_853_959_010_689_9,
+    0.111_036_122_095_887_31,
+    -0.089_938_780_017_920_2,
+    0.069_798_059_294_129_77,
+    -0.037_748_377_221_885_974,
+];
+
+/// P(s) of [`ATAN_C`] by Estrin's scheme (a shorter dependency chain than Horner's).
+#[inline(always)]
+pub(crate) fn atan_poly(s: f64) -> f64 {
+    let c = ATAN_C;
+    let s2 = s * s;
+    let s4 = s2 * s2;
+    ((c[0] + c[1] * s) + s2 * (c[2] + c[3] * s)) + s4 * ((c[4] + c[5] * s) + s2 * (c[6] + c[7] * s))
+}
+
+/// atan2 for f32 arguments, evaluated in f64 without branches on the quadrant: with
+/// t = min(|y|,|x|) / max(|y|,|x|) ∈ [0, 1], atan t = π/4 + atan((t − 1)/(t + 1)) above
+/// tan(π/8), so the polynomial only sees |t| ≤ tan(π/8). The quadrant folds into one offset
+/// and one sign: |y| > |x| gives π/2 − atan t, negative x (sign bit, so atan2(0, −0) = π)
+/// gives π − that; so the result is K ± t·P(t²) with K from {0, π/4} and {0, π/2, π}, and
+/// finally the sign of y. The reference for the SSE form in `simd.rs` (same operations).
+#[inline(always)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE form in simd.rs
+pub(crate) fn atan2_f32_scalar(y: f32, x: f32) -> f32 {
+    use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    if y.is_nan() || x.is_nan() {
+        return y + x;
+    }
+    let (ax, ay) = (Real::abs(x as f64), Real::abs(y as f64));
+    let (mn, mx) = (Real::min(ax, ay), Real::max(ax, ay));
+    let big = mn > 0.414_213_562_373_095_05 * mx; // t > tan(π/8)
+    let num = sel64(big, mn - mx, mn);
+    // mx = 0 only for atan2(±0, ±0): 0/1 keeps t = 0 there.
+    let den = sel64(big, mn + mx, sel64(mx == 0.0, 1.0, mx));
+    let t = num / den;
+    let tp = t * atan_poly(t * t);
+    let (swap, xneg) = (ay > ax, x.is_sign_negative());
+    // r = b + tp, then optionally π/2 − r, then optionally π − r: K + (±tp).
+    let b = sel64(big, FRAC_PI_4, 0.0);
+    let flip = swap != xneg;
+    let base = sel64(swap, FRAC_PI_2, 0.0);
+    let base = sel64(xneg, PI - base, base);
+    let k = sel64(flip, base - b, base + b);
+    let r = k + sel64(flip, -tp, tp);
+    Real::copysign(r as f32, y)
 }
 
 /// Number of bits below the sign bit, used by the branch-free `abs`.
@@ -368,3 +470,56 @@ compile_error!("putar needs either the `std` feature (default) or the `libm` fea
 
 impl_real!(f32, 2e-4, 1e-30, 1e30, 1e-2, 1e-3);
 impl_real!(f64, 1e-10, 1e-290, 1e290, 1e-3, 1e-6);
+
+#[cfg(test)]
+mod tests {
+    use crate::simd::atan2_f32;
+
+    /// The f32 atan2 is within 1 ulp of the f64 library atan2 rounded to f32 (and equal to it
+    /// for nearly all inputs), across all quadrants, magnitudes from 1e-30 to 1e30, and the
+    /// signed zeros; NaN propagates.
+    #[test]
+    fn atan2_f32_matches_library() {
+        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut differ, n) = (0, 1_000_000);
+        for i in 0..n {
+            let r = next();
+            let m = |s: u64| ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+            let (mut y, x) = (m(r), m(r << 20));
+            if i % 4 == 0 {
+                // Magnitudes apart by up to 1e±30.
+                y *= 10f32.powi((r % 61) as i32 - 30);
+            }
+            let want = (y as f64).atan2(x as f64) as f32;
+            let got = atan2_f32(y, x);
+            assert_eq!(got.to_bits(), super::atan2_f32_scalar(y, x).to_bits(), "SIMD vs scalar form");
+            let ulps = (got.to_bits() as i64 - want.to_bits() as i64).abs();
+            assert!(ulps <= 1, "atan2({y:e}, {x:e}) = {got:e}, library {want:e}");
+            differ += (ulps != 0) as u32;
+        }
+        assert!(differ < n / 1000, "{differ} of {n} differ by an ulp");
+        for (y, x) in [
+            (0.0f32, 0.0f32),
+            (-0.0, 0.0),
+            (0.0, -0.0),
+            (-0.0, -0.0),
+            (1.0, 0.0),
+            (1.0, -0.0),
+            (-1.0, -0.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+        ] {
+            let (got, want) = (atan2_f32(y, x), (y as f64).atan2(x as f64) as f32);
+            assert_eq!(got.to_bits(), want.to_bits(), "atan2({y}, {x})");
+        }
+        assert!(atan2_f32(f32::NAN, 1.0).is_nan() && atan2_f32(1.0, f32::NAN).is_nan());
+    }
+}

@@ -4,6 +4,8 @@
 #![allow(unsafe_code)]
 
 use crate::construct::FROM_TO_CAREFUL_COS;
+#[cfg(target_arch = "x86_64")]
+use crate::Real;
 
 /// Per-precision single-operation kernels behind [`crate::Real`]'s hidden hooks.
 pub(crate) trait SingleOps: Sized {
@@ -16,6 +18,22 @@ pub(crate) trait SingleOps: Sized {
     fn normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
     /// The from-to fast path (see `construct::from_to_fast_ref`), `None` for the careful path.
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
+    /// `if x < y { a } else { b }`, branch-free.
+    fn select_lt(x: Self, y: Self, a: Self, b: Self) -> Self;
+}
+
+/// `if x < y { a } else { b }` through an SSE compare mask, which the compiler keeps as a
+/// mask (a scalar select, even written with bit operations, becomes a branch).
+#[cfg(target_arch = "x86_64")]
+macro_rules! select_lt_sse {
+    ($x:expr, $y:expr, $a:expr, $b:expr, $set:ident, $cmp:ident, $and:ident, $andnot:ident, $or:ident, $get:ident) => {{
+        // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+        unsafe {
+            use core::arch::x86_64::*;
+            let m = $cmp($set($x), $set($y));
+            $get($or($and(m, $set($a)), $andnot(m, $set($b))))
+        }
+    }};
 }
 
 /// The f32 fast from-to keeps |a|²|b|² within (2⁻⁵⁰, 2⁵⁰) so that the final norm needs no
@@ -46,6 +64,73 @@ impl SingleOps for f64 {
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         crate::construct::from_to_fast_ref(a, b, 1e-290, 1e290)
+    }
+    #[inline(always)]
+    fn select_lt(x: f64, y: f64, a: f64, b: f64) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        {
+            select_lt_sse!(
+                x,
+                y,
+                a,
+                b,
+                _mm_set_sd,
+                _mm_cmplt_sd,
+                _mm_and_pd,
+                _mm_andnot_pd,
+                _mm_or_pd,
+                _mm_cvtsd_f64
+            )
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            crate::real::select(x < y, a, b)
+        }
+    }
+}
+
+/// atan2 of f32 arguments through f64 (see `real::atan2_f32_scalar`, the reference): on
+/// x86-64 the quadrant selects are SSE2 bit masks, which the compiler keeps as masks (written
+/// as scalar selects it turns them into branches, and random angles mispredict half of them).
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+pub(crate) fn atan2_f32(y: f32, x: f32) -> f32 {
+    crate::real::atan2_f32_scalar(y, x)
+}
+
+/// See the non-x86-64 `atan2_f32`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn atan2_f32(y: f32, x: f32) -> f32 {
+    if y.is_nan() || x.is_nan() {
+        return y + x;
+    }
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+        let sel = |m: __m128d, a: __m128d, b: __m128d| _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
+        let abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(i64::MAX));
+        let ax = _mm_and_pd(_mm_set_sd(x as f64), abs_mask);
+        let ay = _mm_and_pd(_mm_set_sd(y as f64), abs_mask);
+        let (mn, mx) = (_mm_min_sd(ax, ay), _mm_max_sd(ax, ay));
+        let big = _mm_cmpgt_sd(mn, _mm_mul_sd(_mm_set_sd(0.414_213_562_373_095_05), mx));
+        let num = sel(big, _mm_sub_sd(mn, mx), mn);
+        let mx0 = _mm_cmpeq_sd(mx, _mm_setzero_pd());
+        let den = sel(big, _mm_add_sd(mn, mx), sel(mx0, _mm_set_sd(1.0), mx));
+        let t = _mm_div_sd(num, den);
+        let tp = _mm_mul_sd(t, _mm_set_sd(crate::real::atan_poly(_mm_cvtsd_f64(_mm_mul_sd(t, t)))));
+        // The quadrant offset and sign, off the critical path (see the scalar form).
+        let swap = _mm_cmpgt_sd(ay, ax);
+        let xneg = _mm_castsi128_pd(_mm_set1_epi64x(((x.to_bits() as i32) >> 31) as i64));
+        let flip = _mm_xor_pd(swap, xneg);
+        let b = _mm_and_pd(big, _mm_set_sd(FRAC_PI_4));
+        let base = _mm_and_pd(swap, _mm_set_sd(FRAC_PI_2));
+        let base = sel(xneg, _mm_sub_sd(_mm_set_sd(PI), base), base);
+        let k = sel(flip, _mm_sub_sd(base, b), _mm_add_sd(base, b));
+        let sign = _mm_and_pd(flip, _mm_castsi128_pd(_mm_set1_epi64x(i64::MIN)));
+        let r = _mm_add_sd(k, _mm_xor_pd(tp, sign));
+        Real::copysign(_mm_cvtsd_f64(r) as f32, y)
     }
 }
 
@@ -107,6 +192,10 @@ impl SingleOps for f32 {
     fn from_to_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         crate::construct::from_to_fast_ref(a, b, FROM_TO_LO_F32, FROM_TO_HI_F32)
     }
+    #[inline(always)]
+    fn select_lt(x: f32, y: f32, a: f32, b: f32) -> f32 {
+        crate::real::select(x < y, a, b)
+    }
 }
 
 /// ‖q‖² of the loaded quaternion in all four lanes, summed as in [`norm2_pairwise_f32`].
@@ -167,6 +256,22 @@ impl SingleOps for f32 {
     #[inline(always)]
     fn normalize_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
         Some(quat_normalize_sse(q))
+    }
+
+    #[inline(always)]
+    fn select_lt(x: f32, y: f32, a: f32, b: f32) -> f32 {
+        select_lt_sse!(
+            x,
+            y,
+            a,
+            b,
+            _mm_set_ss,
+            _mm_cmplt_ss,
+            _mm_and_ps,
+            _mm_andnot_ps,
+            _mm_or_ps,
+            _mm_cvtss_f32
+        )
     }
 
     /// `construct::from_to_fast_ref` in SSE, operation for operation.
