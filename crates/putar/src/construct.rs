@@ -61,14 +61,14 @@ fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
 /// lose accuracy there in proportion to 1/sin of the angle.
 pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 
-/// The from-to fast path, the reference for the SIMD form: `None` for the careful path
-/// (d < −0.99 |a||b|, or |a|²|b|² outside `[lo, hi]`, which also catches zero and non-finite
-/// input).
+/// The from-to fast path, in f64 for both precisions (f32 inputs are converted: their
+/// products are exact in f64): `None` for the careful path (d < −0.99 |a||b|, or |a|²|b|²
+/// outside `(lo, hi)`, which also catches zero and non-finite input).
 ///
-/// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²): q ∝ (c, n + d) for d ≥ 0, and for d < 0
-/// the same scalar part without the cancellation, |c|²/(n − d) (Lagrange: |c|² = n² − d²).
-/// Branch-free between the two. Sums run in the order of the SIMD horizontal adds:
-/// (x₀ + x₂) + x₁ for the dot products, (x² + y²) + (z² + w²) for the final norm.
+/// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²) and m = n + |d|: q ∝ (c, m) for d ≥ 0; for
+/// d < 0 the same rotation scaled by m, (c·m, |c|²), whose scalar part has no cancellation
+/// (Lagrange: |c|² = (n − d)(n + d)). The choice is branch-free (random pairs are obtuse half
+/// the time).
 #[inline(always)]
 pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
     let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
