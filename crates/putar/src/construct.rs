@@ -68,7 +68,8 @@ pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 /// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²) and m = n + |d|: q ∝ (c, m) for d ≥ 0; for
 /// d < 0 the same rotation scaled by m, (c·m, |c|²), whose scalar part has no cancellation
 /// (Lagrange: |c|² = (n − d)(n + d)). The choice is branch-free (random pairs are obtuse half
-/// the time).
+/// the time), and the norm comes from the identity |q|² = 2·n·g·h rather than from q's
+/// components, which shortens the dependency chain (the kernel is latency-bound).
 #[inline(always)]
 pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
     let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
@@ -86,8 +87,8 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> O
     // d ≥ 0: (c, m); d < 0: the same rotation scaled by m, (c·m, |c|²), no division.
     let (g, h) = (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m));
     let q = [c[0] * g, c[1] * g, c[2] * g, h];
-    let n2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]);
-    let n = n2.sqrt();
+    // |q|² = 2·n·g·h (|c|² + m² = 2nm; |c|²m² + |c|⁴ = 2nm|c|²): known before q is.
+    let n = ((nn + nn) * g * h).sqrt();
     Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
 }
 
