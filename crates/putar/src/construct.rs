@@ -57,6 +57,49 @@ fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
     (w * factor).cast::<T>()
 }
 
+/// Below this cosine (about 171.9° apart) from-to takes the careful path: the plain formulas
+/// lose accuracy there in proportion to 1/sin of the angle.
+pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
+
+/// The from-to fast path, in f64 for both precisions (f32 inputs are converted: their
+/// products are exact in f64): `None` for the careful path (d < −0.99 |a||b|, or |a|²|b|²
+/// outside `(lo, hi)`, which also catches zero and non-finite input).
+///
+/// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²) and m = n + |d|: q ∝ (c, m) for d ≥ 0; for
+/// d < 0 the same rotation scaled by m, (c·m, |c|²), whose scalar part has no cancellation
+/// (Lagrange: |c|² = (n − d)(n + d)). The choice is branch-free (random pairs are obtuse half
+/// the time), and the norm comes from the identity |q|² = 2·n·g·h rather than from q's
+/// components, which shortens the dependency chain (the kernel is latency-bound).
+#[inline(always)]
+pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
+    let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let (aa, d, bb, k2) = (dot(a, a), dot(a, b), dot(b, b), dot(c, c));
+    let p = aa * bb;
+    if !(p > lo && p < hi) {
+        return None;
+    }
+    let nn = p.sqrt();
+    if d < nn * T::from_f64(FROM_TO_CAREFUL_COS) {
+        return None;
+    }
+    let m = nn + d.abs();
+    // d ≥ 0: (c, m); d < 0: the same rotation scaled by m, (c·m, |c|²), no division.
+    let (g, h) = (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m));
+    let q = [c[0] * g, c[1] * g, c[2] * g, h];
+    // |q|² = 2·n·g·h (|c|² + m² = 2nm; |c|²m² + |c|⁴ = 2nm|c|²): known before q is.
+    let n = ((nn + nn) * g * h).sqrt();
+    Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
+}
+
+/// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
+/// the inlined fast path never has to spill its inputs to the stack for this (rare) call.
+#[cold]
+#[inline(never)]
+extern "C" fn from_to_careful_c<T: Real>(ax: T, ay: T, az: T, bx: T, by: T, bz: T) -> Quaternion<T> {
+    Quaternion::from_to_careful(Vector3::new(ax, ay, az), Vector3::new(bx, by, bz))
+}
+
 impl<T: Real> Quaternion<T> {
     /// The rotation whose matrix has the given columns: it maps +X, +Y, +Z to `x`, `y`, `z`.
     /// Precondition: the three form a right-handed orthonormal basis.
@@ -123,11 +166,12 @@ impl<T: Real> Quaternion<T> {
     /// finite magnitude works (huge or tiny inputs are rescaled by powers of two on a cold path).
     ///
     /// Exact for parallel vectors (identity); for exactly opposite vectors a 180° turn about
-    /// `from.any_orthonormal()`. Near-opposite vectors stay accurate: the cross product is
-    /// computed with one rounding and the scalar part as |a×b|²/(|a||b| − a·b), which avoids
-    /// the cancellation in |a||b| + a·b (within 1e-6 rad in f32 for vectors 1e-7 rad from
-    /// antiparallel). Precondition: both non-zero and finite (see
-    /// [`Quaternion::try_from_to_rotation`]).
+    /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b), with the scalar
+    /// part written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without a
+    /// branch. Vectors more than about 172° apart take a careful path: the cross product with
+    /// one rounding (f32 inputs in f64; Dekker products for f64), so near-opposite vectors stay
+    /// accurate (within 1e-6 rad in f32 for vectors 1e-7 rad from antiparallel).
+    /// Precondition: both non-zero and finite (see [`Quaternion::try_from_to_rotation`]).
     ///
     /// ```
     /// use putar::{Quat, Vec3};
@@ -138,6 +182,16 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
+        match T::from_to_fast(from.to_array(), to.to_array()) {
+            Some(q) => Self::from_array(q),
+            None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
+        }
+    }
+
+    /// The rare inputs the fast path leaves out: nearly opposite directions, magnitudes whose
+    /// squares would overflow or underflow, zero or non-finite vectors.
+    #[inline(always)]
+    fn from_to_careful(from: Vector3<T>, to: Vector3<T>) -> Self {
         if core::mem::size_of::<T>() == 4 {
             // f32 input squared twice still fits f64's range: no rescaling needed.
             return Self::from_to_wide(from, to);
