@@ -8,7 +8,7 @@
 #![allow(unsafe_code)]
 
 use super::lanes::Lanes;
-use super::sse2::{deinterleave3_body, interleave3_body, sh};
+use super::sse2::{deinterleave3_body, interleave3_body, mat3_chunks_body, sh};
 use crate::{Matrix3, Quaternion, Vector3};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -279,21 +279,15 @@ impl Lanes for F32x8 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 8);
-        let a = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        let b = transpose4(r[4].0, r[5].0, r[6].0, r[7].0);
-        let mut last = [0.0f32; 8];
+        // Low halves hold matrices 0–3 (f32 0..36), high halves matrices 4–7 (f32 36..72),
+        // so chunk h goes to 4h and 36 + 4h: in-lane shuffles only.
+        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
         let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: `last` holds 8 f32; matrix k spans f32 9k..9k+9 of the exclusive slice, k < 8
-        // (asserted), and the writes per matrix cover 9k..9k+4, 9k+4..9k+8 and 9k+8. AVX per
-        // the invariant.
+        // SAFETY: 8 repr(C) matrices are 72 contiguous f32 of the exclusive slice (asserted);
+        // the writes cover 4h..4h+4 and 36+4h..40+4h, h < 9. AVX per the invariant.
         unsafe {
-            _mm256_storeu_ps(last.as_mut_ptr(), r[8].0);
-            for k in 0..4 {
-                _mm256_storeu2_m128(p.add(9 * (k + 4)), p.add(9 * k), a[k]);
-                _mm256_storeu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4), b[k]);
-            }
-            for (k, &l) in last.iter().enumerate() {
-                *p.add(9 * k + 8) = l;
+            for (h, c) in chunks.iter().enumerate() {
+                _mm256_storeu2_m128(p.add(36 + 4 * h), p.add(4 * h), *c);
             }
         }
     }

@@ -258,19 +258,13 @@ impl Lanes for F32x4 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 4);
-        let a = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        let b = transpose4(r[4].0, r[5].0, r[6].0, r[7].0);
-        let mut last = [0.0f32; 4];
-        // SAFETY: `last` holds 4 f32.
-        unsafe { _mm_storeu_ps(last.as_mut_ptr(), r[8].0) };
+        let chunks = sse!(mat3_chunks_body!(_mm_shuffle_ps, r.map(|x| x.0)));
         let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: matrix k spans f32 9k..9k+9 of the exclusive slice, k < 4 (asserted); the
-        // three writes per matrix cover 9k..9k+4, 9k+4..9k+8 and 9k+8.
+        // SAFETY: 4 repr(C) matrices are 36 contiguous f32 of the exclusive slice (asserted);
+        // chunk h covers f32 4h..4h+4, h < 9.
         unsafe {
-            for k in 0..4 {
-                _mm_storeu_ps(p.add(9 * k), a[k]);
-                _mm_storeu_ps(p.add(9 * k + 4), b[k]);
-                *p.add(9 * k + 8) = last[k];
+            for (h, c) in chunks.iter().enumerate() {
+                _mm_storeu_ps(p.add(4 * h), *c);
             }
         }
     }
@@ -304,7 +298,49 @@ macro_rules! interleave3_body {
         [a, b, c]
     }};
 }
-pub(crate) use {deinterleave3_body, interleave3_body};
+/// Nine registers of 4 matrices' entries in memory order (r[c] lane m = entry c of matrix m)
+/// → the 36 floats of the 4 matrices, as 9 registers of 4 consecutive floats (chunk h holds
+/// floats 4h..4h+4). Works per 128-bit lane, so the AVX path reuses it for 2 × 4 matrices.
+///
+/// 18 two-input shuffles, 2 per chunk: because 9 is odd, matrices m and m + 2 need the same
+/// pairs of entries at even float offsets, so each first-stage shuffle gathers one pair for
+/// both (lanes 0, 2 → matrix 0 or 1, lanes 1, 3 → matrix 2 or 3); the second stage takes two
+/// pairs per chunk. (The plain 4×4 transposes plus a scalar 9th entry cost more shuffles.)
+macro_rules! mat3_chunks_body {
+    ($shuf:ident, $r:expr) => {{
+        let r = $r;
+        const EV: i32 = sh(0, 2, 0, 2);
+        const OD: i32 = sh(1, 3, 1, 3);
+        const MIX: i32 = sh(0, 2, 1, 3);
+        // Entries (c, c+1) of matrices 0 and 2 (even c), of 1 and 3 (odd c); and (8, 0) of
+        // matrices (0, 1) and (2, 3), which straddle a matrix boundary.
+        let (s01, s23, s45, s67) = (
+            $shuf::<EV>(r[0], r[1]),
+            $shuf::<EV>(r[2], r[3]),
+            $shuf::<EV>(r[4], r[5]),
+            $shuf::<EV>(r[6], r[7]),
+        );
+        let (s12, s34, s56, s78) = (
+            $shuf::<OD>(r[1], r[2]),
+            $shuf::<OD>(r[3], r[4]),
+            $shuf::<OD>(r[5], r[6]),
+            $shuf::<OD>(r[7], r[8]),
+        );
+        let s80 = $shuf::<MIX>(r[8], r[0]);
+        [
+            $shuf::<EV>(s01, s23),
+            $shuf::<EV>(s45, s67),
+            $shuf::<EV>(s80, s12),
+            $shuf::<EV>(s34, s56),
+            $shuf::<MIX>(s78, s01),
+            $shuf::<OD>(s23, s45),
+            $shuf::<OD>(s67, s80),
+            $shuf::<OD>(s12, s34),
+            $shuf::<OD>(s56, s78),
+        ]
+    }};
+}
+pub(crate) use {deinterleave3_body, interleave3_body, mat3_chunks_body};
 
 impl Lanes for F64x2 {
     type S = f64;
