@@ -78,13 +78,28 @@ fn uv_wide_vecs(v: &[Vec3]) -> Vec<Vec3x8> {
         .collect()
 }
 
-/// Times a copy of `bytes` bytes (the reference for the large arrays).
+/// Times a copy of `bytes` bytes (the reference for the large arrays), twice: `copy` on one
+/// thread (`copy_from_slice`), and `copy_<N>threads` split into N equal pieces copied in
+/// parallel on rayon's pool, the pool putar's `rayon` feature splits its kernels across.
 fn copy_ref(g: &mut BenchmarkGroup<'_, WallTime>, bytes: usize) {
+    use rayon::prelude::*;
     let src = vec![1u8; bytes];
     let mut dst = vec![0u8; bytes];
+    // Touch every page of the destination before timing (as the kernels' outputs are).
+    dst.fill(2);
     g.bench_function("copy", |b| {
         b.iter(|| {
             dst.copy_from_slice(black_box(&src));
+            black_box(&mut dst);
+        })
+    });
+    let threads = rayon::current_num_threads();
+    let piece = bytes.div_ceil(threads).next_multiple_of(64);
+    g.bench_function(format!("copy_{threads}threads"), |b| {
+        b.iter(|| {
+            dst.par_chunks_mut(piece)
+                .zip(black_box(&src).par_chunks(piece))
+                .for_each(|(d, s)| d.copy_from_slice(s));
             black_box(&mut dst);
         })
     });
@@ -110,7 +125,11 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
     let big = n > 1 << 20;
     let best = Batch::best();
     let scalar = Batch::scalar();
-    println!("putar batch backend: {}", best.backend().name());
+    println!(
+        "putar batch backend: {}, rayon threads: {}",
+        best.backend().name(),
+        rayon::current_num_threads()
+    );
 
     // --- one rotation × many vectors -------------------------------------------------------
     let mut g = group(c, format!("batch_{label}/rotate_one"), n);

@@ -594,6 +594,61 @@ macro_rules! batch_tests {
                 Batch::best().mul_pairs(&q, &q, &mut gq).unwrap();
                 close(&flat_q(&wq), &flat_q(&gq), TOL, "parallel mul_pairs");
             }
+
+            /// Outputs of 16 MB or more split across threads: every piece takes the streaming
+            /// stores (decided for the whole call, not per piece). Starts 0–3 elements into the
+            /// buffers move the piece boundaries against 16-byte lines; the length leaves a
+            /// short last piece. Each kernel is checked element by element against the scalar
+            /// path, so a piece written twice, skipped or shifted fails.
+            #[cfg(feature = "rayon")]
+            #[test]
+            fn parallel_split_of_large_outputs_matches_scalar() {
+                let n = (16 << 20) / std::mem::size_of::<Vector3<T>>() + 1001;
+                let mut rng = Rng(10);
+                let qb = quats::<T>(&mut rng, n + 3, true);
+                let rb = partners::<T>(&mut rng, &qb, true);
+                let vb = vectors::<T>(&mut rng, n + 3, true);
+                let s = Batch::scalar();
+                let best = Batch::best();
+                for off in [0usize, 1, 3] {
+                    let (q, r, v) = (&qb[off..off + n], &rb[off..off + n], &vb[off..off + n]);
+                    let mut wv = vec![Vector3::ZERO; n];
+                    let mut gv = vec![Vector3::ZERO; n + off];
+                    s.rotate_vectors_into(q[7], v, &mut wv).unwrap();
+                    best.rotate_vectors_into(q[7], v, &mut gv[off..]).unwrap();
+                    close(&flat_v(&wv), &flat_v(&gv[off..]), TOL, &format!("parallel rotate_into off={off}"));
+                    s.rotate_each(q, v, &mut wv).unwrap();
+                    best.rotate_each(q, v, &mut gv[off..]).unwrap();
+                    close(&flat_v(&wv), &flat_v(&gv[off..]), TOL, &format!("parallel rotate_each off={off}"));
+                    assert!(gv[..off].iter().all(|x| *x == Vector3::ZERO));
+                    let mut wq = vec![Quaternion::ZERO; n];
+                    let mut gq = vec![Quaternion::ZERO; n + off];
+                    s.mul_pairs(q, r, &mut wq).unwrap();
+                    best.mul_pairs(q, r, &mut gq[off..]).unwrap();
+                    close(&flat_q(&wq), &flat_q(&gq[off..]), TOL, &format!("parallel mul_pairs off={off}"));
+                    s.slerp_pairs(q, r, 0.3, &mut wq).unwrap();
+                    best.slerp_pairs(q, r, 0.3, &mut gq[off..]).unwrap();
+                    close(&flat_q(&wq), &flat_q(&gq[off..]), SLERP_TOL, &format!("parallel slerp off={off}"));
+                    s.nlerp_pairs(q, r, 0.6, &mut wq).unwrap();
+                    best.nlerp_pairs(q, r, 0.6, &mut gq[off..]).unwrap();
+                    close(&flat_q(&wq), &flat_q(&gq[off..]), TOL, &format!("parallel nlerp off={off}"));
+                    s.slerp_fast_pairs(q, r, 0.8, &mut wq).unwrap();
+                    best.slerp_fast_pairs(q, r, 0.8, &mut gq[off..]).unwrap();
+                    close(&flat_q(&wq), &flat_q(&gq[off..]), TOL, &format!("parallel slerp_fast off={off}"));
+                    assert!(gq[..off].iter().all(|x| *x == Quaternion::ZERO));
+                    let mut wm = vec![Matrix3::ZERO; n];
+                    let mut gm = vec![Matrix3::ZERO; n + off];
+                    s.quats_to_mat3(q, &mut wm).unwrap();
+                    best.quats_to_mat3(q, &mut gm[off..]).unwrap();
+                    close(
+                        &flat_m(&wm),
+                        &flat_m(&gm[off..]),
+                        TOL,
+                        &format!("parallel quats_to_mat3 off={off}"),
+                    );
+                    assert!(gm[..off].iter().all(|x| *x == Matrix3::ZERO));
+                }
+            }
         }
     };
 }

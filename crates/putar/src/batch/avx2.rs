@@ -229,6 +229,22 @@ impl Lanes for F32x8 {
         }
     }
     #[inline(always)]
+    fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
+        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every chunk goes to a
+        // 16-byte aligned address (start asserted, offsets multiples of 4 f32). AVX per the
+        // invariant.
+        unsafe {
+            for (h, c) in chunks.iter().enumerate() {
+                _mm_stream_ps(p.add(4 * h), _mm256_castps256_ps128(*c));
+                _mm_stream_ps(p.add(36 + 4 * h), _mm256_extractf128_ps::<1>(*c));
+            }
+        }
+    }
+    #[inline(always)]
     fn prefetch<E>(p: *const E) {
         // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
         // whatever the address.

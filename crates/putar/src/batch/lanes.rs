@@ -138,6 +138,10 @@ pub(crate) trait Lanes:
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::store_quat(r, out)
     }
+    /// As `store_mat3` with streaming stores; `out` starts on a 16-byte boundary.
+    fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]) {
+        Self::store_mat3(r, out)
+    }
     /// Orders streaming stores before later stores (`sfence`).
     fn fence() {}
     /// Hints that the cache line at `p` will be read soon (never faults; any address is fine).
@@ -241,7 +245,8 @@ const PREFETCH_ELEMS: usize = 64;
 #[inline(always)]
 fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
     let size = core::mem::size_of::<E>();
-    if !L::has_stream() || out.len().saturating_mul(size) < STREAM_MIN_BYTES {
+    let large = out.len().saturating_mul(size) >= STREAM_MIN_BYTES || super::piece_of_large_output();
+    if !L::has_stream() || !large {
         return None;
     }
     let addr = out.as_ptr() as usize;
@@ -379,13 +384,30 @@ pub(crate) fn mul_pairs<L: Lanes>(
     b: &[Quaternion<L::S>],
     out: &mut [Quaternion<L::S>],
 ) {
-    let mut ca = a.chunks_exact(L::N);
-    let mut cb = b.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-        L::store_quat(mul_lanes(L::load_quat(x), L::load_quat(y)), o);
+    #[inline(always)]
+    fn body<L: Lanes, const STREAM: bool>(
+        a: &[Quaternion<L::S>],
+        b: &[Quaternion<L::S>],
+        out: &mut [Quaternion<L::S>],
+    ) {
+        let mut ca = a.chunks_exact(L::N);
+        let mut cb = b.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+            if STREAM {
+                L::prefetch(x.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                L::prefetch(y.as_ptr().wrapping_add(PREFETCH_ELEMS));
+            }
+            let r = mul_lanes(L::load_quat(x), L::load_quat(y));
+            if STREAM {
+                L::stream_quat(r, o)
+            } else {
+                L::store_quat(r, o)
+            }
+        }
+        scalar::mul_pairs(ca.remainder(), cb.remainder(), co.into_remainder());
     }
-    scalar::mul_pairs(ca.remainder(), cb.remainder(), co.into_remainder());
+    with_stream!(L, body, (a, b), out, scalar::mul_pairs)
 }
 
 #[inline(always)]
@@ -567,26 +589,31 @@ pairs_kernel!(
 
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
-    // Matrices are 36 (f32) or 72 (f64) bytes: with the output on a 16-byte boundary the
-    // 16-byte stores never straddle a cache line, which is measurably faster (≈ 10% in cache).
-    // So a scalar head of up to 3 elements first.
-    let addr = out.as_ptr() as usize;
-    let size = core::mem::size_of::<Matrix3<L::S>>();
-    let h = (0..4).find(|k| (addr + k * size) % 16 == 0).unwrap_or(0).min(out.len());
-    let (head, out) = out.split_at_mut(h);
-    let (qh, q) = q.split_at(h.min(q.len()));
-    scalar::to_mat3(qh, head);
-    let one = L::splat(L::S::ONE);
-    let mut cq = q.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for (i, o) in (&mut cq).zip(&mut co) {
-        let [x, y, z, w] = L::load_quat(i);
-        let (x2, y2, z2) = (x + x, y + y, z + z);
-        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
-        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-        L::store_mat3(
-            [
+    #[inline(always)]
+    fn body<L: Lanes, const STREAM: bool>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
+        // Matrices are 36 (f32) or 72 (f64) bytes: with the output on a 16-byte boundary the
+        // 16-byte stores never straddle a cache line, which is measurably faster (≈ 10% in
+        // cache). So a scalar head of up to 3 elements first (streaming outputs are aligned
+        // already).
+        let addr = out.as_ptr() as usize;
+        let size = core::mem::size_of::<Matrix3<L::S>>();
+        let h = if STREAM { 0 } else { (0..4).find(|k| (addr + k * size) % 16 == 0).unwrap_or(0) };
+        let (head, out) = out.split_at_mut(h.min(out.len()));
+        let (qh, q) = q.split_at(h.min(q.len()));
+        scalar::to_mat3(qh, head);
+        let one = L::splat(L::S::ONE);
+        let mut cq = q.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for (i, o) in (&mut cq).zip(&mut co) {
+            if STREAM {
+                L::prefetch(i.as_ptr().wrapping_add(PREFETCH_ELEMS));
+            }
+            let [x, y, z, w] = L::load_quat(i);
+            let (x2, y2, z2) = (x + x, y + y, z + z);
+            let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+            let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+            let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+            let m = [
                 one - (yy + zz),
                 xy + wz,
                 xz - wy,
@@ -596,11 +623,16 @@ pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>
                 xz + wy,
                 yz - wx,
                 one - (xx + yy),
-            ],
-            o,
-        );
+            ];
+            if STREAM {
+                L::stream_mat3(m, o)
+            } else {
+                L::store_mat3(m, o)
+            }
+        }
+        scalar::to_mat3(cq.remainder(), co.into_remainder());
     }
-    scalar::to_mat3(cq.remainder(), co.into_remainder());
+    with_stream!(L, body, (q), out, scalar::to_mat3)
 }
 
 #[inline(always)]

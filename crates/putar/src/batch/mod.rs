@@ -296,6 +296,48 @@ pub const PARALLEL_MIN_LEN: usize = 1 << 16;
 #[cfg(feature = "rayon")]
 const PARALLEL_CHUNK: usize = 1 << 14;
 
+#[cfg(feature = "rayon")]
+std::thread_local! {
+    /// Set while a thread runs one piece of a split call whose whole output is large enough
+    /// for streaming stores: the pieces are far smaller than the threshold, but whether the
+    /// output fits in cache is a property of the whole call.
+    static PIECE_OF_LARGE_OUTPUT: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+}
+
+/// True inside a piece of a split call whose whole output takes streaming stores.
+#[inline(always)]
+pub(crate) fn piece_of_large_output() -> bool {
+    #[cfg(feature = "rayon")]
+    {
+        PIECE_OF_LARGE_OUTPUT.with(|c| c.get())
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        false
+    }
+}
+
+/// Marks the current thread as running a piece of a large split call until dropped.
+#[cfg(feature = "rayon")]
+struct LargeOutputPiece;
+
+#[cfg(feature = "rayon")]
+impl LargeOutputPiece {
+    fn enter(large: bool) -> Option<Self> {
+        large.then(|| {
+            PIECE_OF_LARGE_OUTPUT.with(|c| c.set(true));
+            LargeOutputPiece
+        })
+    }
+}
+
+#[cfg(feature = "rayon")]
+impl Drop for LargeOutputPiece {
+    fn drop(&mut self) {
+        PIECE_OF_LARGE_OUTPUT.with(|c| c.set(false));
+    }
+}
+
 fn check_len(what: &'static str, expected: usize, found: usize) -> Result<(), Error> {
     if expected == found {
         Ok(())
@@ -313,7 +355,9 @@ macro_rules! split_run {
         {
             if out.len() >= PARALLEL_MIN_LEN {
                 use rayon::prelude::*;
+                let large = core::mem::size_of_val(&*out) >= lanes::STREAM_MIN_BYTES;
                 out.par_chunks_mut(PARALLEL_CHUNK).enumerate().for_each(|(i, o)| {
+                    let _piece = LargeOutputPiece::enter(large);
                     let lo = i * PARALLEL_CHUNK;
                     #[allow(unused_variables)]
                     let hi = lo + o.len();
@@ -968,6 +1012,16 @@ mod tests {
                 assert!(close_q(&wq, &gq[off..], 2e-6), "{} nlerp_pairs off={off}", b.name());
                 // The element before the start is untouched.
                 assert_eq!(gq[off - 1], Quat::ZERO);
+                let mut wm = vec![crate::Mat3::ZERO; n];
+                let mut gm = vec![crate::Mat3::ZERO; n + off];
+                (reference.to_mat3)(qs, &mut wm);
+                (k.to_mat3)(qs, &mut gm[off..]);
+                assert!(
+                    wm.iter().zip(&gm[off..]).all(|(x, y)| x.abs_diff_eq(*y, 2e-6)),
+                    "{} to_mat3 off={off}",
+                    b.name()
+                );
+                assert_eq!(gm[off - 1], crate::Mat3::ZERO);
             }
         }
     }

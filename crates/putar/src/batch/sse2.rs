@@ -207,6 +207,20 @@ impl Lanes for F32x4 {
         }
     }
     #[inline(always)]
+    fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let chunks = sse!(mat3_chunks_body!(_mm_shuffle_ps, r.map(|x| x.0)));
+        // SAFETY: 36 f32 in bounds of the exclusive slice (asserted); each chunk goes to a
+        // 16-byte aligned address (start asserted, offsets multiples of 4 f32).
+        unsafe {
+            for (h, c) in chunks.iter().enumerate() {
+                _mm_stream_ps(p.add(4 * h), *c);
+            }
+        }
+    }
+    #[inline(always)]
     fn prefetch<E>(p: *const E) {
         // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
         // whatever the address.
