@@ -118,6 +118,15 @@ fn batch_bytes(op: &str) -> f64 {
     }
 }
 
+/// The multi-threaded copy of a 16M group: its function id is `copy_<N>threads`; returns N
+/// and the sample.
+fn threaded_copy(g: &BTreeMap<String, Sample>) -> Option<(usize, Sample)> {
+    g.iter().find_map(|(name, s)| {
+        let n = name.strip_prefix("copy_")?.strip_suffix("threads")?.parse().ok()?;
+        Some((n, *s))
+    })
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -213,6 +222,11 @@ fn main() {
     let mut targets: Vec<String> = Vec::new();
     for label in ["1024", "16M"] {
         let big = label == "16M";
+        // Threads of the split copy (rayon's pool, the one putar's `rayon` feature uses).
+        let threads = res
+            .iter()
+            .filter(|(k, _)| k.starts_with(&format!("batch_{label}/")))
+            .find_map(|(_, g)| threaded_copy(g).map(|(n, _)| n));
         let _ = writeln!(md, "## Batch kernels, f32, {label} elements\n");
         let _ = writeln!(
             md,
@@ -221,10 +235,22 @@ fn main() {
              `Rotor3x8`/`Vec3x8` types (8 lanes per value). \"vs loop\" is the fastest plain peer loop / putar; \
              \"vs x8\" is ultraviolet_x8 / putar.{}\n",
             if big {
-                " \"of copy\" is putar's traffic (bytes read + written) per second as a fraction of a \
-                 `copy_from_slice` moving the same number of bytes in the same run."
+                match threads {
+                    Some(n) => format!(
+                        " putar runs with its `rayon` feature, which splits these slices across {n} threads \
+                         (the peers' loops run on one). \"copy\" is a `copy_from_slice` on one thread, \
+                         \"copy ×{n}\" the same copy split into {n} equal pieces copied in parallel on the \
+                         same thread pool; both move the bytes the kernel reads plus writes. \"of copy ×{n}\" \
+                         is putar's traffic per second as a fraction of the {n}-thread copy's: the 80% target \
+                         is judged against it (same thread count as putar); \"of copy ×1\" is the fraction of \
+                         the single-thread copy, for reference."
+                    ),
+                    None => " \"of copy\" is putar's traffic (bytes read + written) per second as a fraction of a \
+                         `copy_from_slice` moving the same number of bytes in the same run."
+                        .to_string(),
+                }
             } else {
-                ""
+                String::new()
             }
         );
         let mut head = String::from("| kernel | putar | putar_scalar |");
@@ -236,8 +262,16 @@ fn main() {
         head.push_str(" ultraviolet_x8 | vs loop | vs x8 |");
         sep.push_str("---:|---:|---:|");
         if big {
-            head.push_str(" copy | of copy | GB/s |");
-            sep.push_str("---:|---:|---:|");
+            match threads {
+                Some(n) => {
+                    let _ = write!(head, " copy | copy ×{n} | of copy ×{n} | of copy ×1 | GB/s |");
+                    sep.push_str("---:|---:|---:|---:|---:|");
+                }
+                None => {
+                    head.push_str(" copy | of copy | GB/s |");
+                    sep.push_str("---:|---:|---:|");
+                }
+            }
         }
         let _ = writeln!(md, "{head}\n{sep}");
         for op in BATCH_OPS {
@@ -286,11 +320,38 @@ fn main() {
             if big {
                 let copy = g.get("copy").map(|s| s.per_element());
                 let bytes = batch_bytes(op);
-                match copy {
-                    Some(c) => {
-                        // The copy moved the same bytes per element as the kernel.
+                let gbs = bytes / pt;
+                // Each copy moved the same bytes per element as the kernel, so time ratios are
+                // bandwidth ratios.
+                match (threads, copy) {
+                    (Some(n), _) => {
+                        let mt = threaded_copy(g).filter(|(k, _)| *k == n).map(|(_, s)| s.per_element());
+                        let pct = |c: Option<f64>| c.map(|c| format!("{:.0}%", 100.0 * c / pt));
+                        let _ = write!(
+                            row,
+                            " {} | {} | {} | {} | {gbs:.1} |",
+                            copy.map(fmt_ns).unwrap_or_else(|| "—".into()),
+                            mt.map(fmt_ns).unwrap_or_else(|| "—".into()),
+                            pct(mt).unwrap_or_else(|| "—".into()),
+                            pct(copy).unwrap_or_else(|| "—".into()),
+                        );
+                        if let Some(c) = mt {
+                            let frac = c / pt;
+                            targets.push(format!(
+                                "- {} batch 16M `{op}` ≥ 80% of copy bandwidth ({n} threads, as putar): {:.0}% \
+                                 (of the 1-thread copy: {})",
+                                if frac >= 0.8 { "PASS" } else { "FAIL" },
+                                frac * 100.0,
+                                pct(copy).unwrap_or_else(|| "—".into())
+                            ));
+                        } else {
+                            targets.push(format!(
+                                "- FAIL batch 16M `{op}` ≥ 80% of copy bandwidth: no {n}-thread copy measured in this group"
+                            ));
+                        }
+                    }
+                    (None, Some(c)) => {
                         let frac = c / pt;
-                        let gbs = bytes / pt;
                         let _ = write!(row, " {} | {:.0}% | {gbs:.1} |", fmt_ns(c), frac * 100.0);
                         targets.push(format!(
                             "- {} batch 16M `{op}` ≥ 80% of copy bandwidth: {:.0}%",
@@ -298,7 +359,7 @@ fn main() {
                             frac * 100.0
                         ));
                     }
-                    None => row.push_str(" — | — | — |"),
+                    (None, None) => row.push_str(" — | — | — |"),
                 }
             }
             let _ = writeln!(md, "{row}");
@@ -340,7 +401,8 @@ fn main() {
     let _ = writeln!(
         md,
         "Single operations: no slower than glam, faster than nalgebra and cgmath (only failures listed). \
-         Batch: ≥ 2× the fastest peer loop at 1,024 elements, ≥ 80% of copy bandwidth at 16M.\n"
+         Batch: ≥ 2× the fastest peer loop at 1,024 elements, ≥ 80% of copy bandwidth at 16M \
+         (against the copy on as many threads as putar used).\n"
     );
     if targets.iter().all(|t| t.starts_with("- PASS")) {
         let _ = writeln!(md, "All single-operation rows meet their targets.\n");
