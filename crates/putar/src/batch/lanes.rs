@@ -18,6 +18,9 @@ pub(crate) trait PolyReal: Real {
     const COS: &'static [Self];
     /// asin x ≈ x + x·z·A(z), z = x², |x| ≤ 1/2; highest degree first.
     const ASIN: &'static [Self];
+    /// sin r ≈ r + r·z·S(z), z = r², on the wider |r| ≤ π/2 (no argument reduction needed
+    /// for slerp's angles); highest degree first.
+    const SIN_HALF_PI: &'static [Self];
     /// π/2 split into three parts for Cody–Waite argument reduction (first parts exact in products).
     const PIO2: [Self; 3];
     /// Beyond this |argument| the vector sine hands the group to the scalar path.
@@ -33,6 +36,18 @@ impl PolyReal for f32 {
         &[4.216_32e-2, 2.418_131_1e-2, 4.547_002_6e-2, 7.495_300_3e-2, 1.666_675_2e-1];
     const PIO2: [f32; 3] = [1.570_312_5, 4.837_513e-4, 7.549_79e-8];
     const SIN_LIMIT: f32 = 8192.0;
+    // Taylor series to r¹³: the first omitted term is below 7e-10 at π/2.
+    const SIN_HALF_PI: &'static [f32] = &to_f32(sin_taylor::<6>());
+}
+
+const fn to_f32<const N: usize>(a: [f64; N]) -> [f32; N] {
+    let mut out = [0.0f32; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = a[i] as f32;
+        i += 1;
+    }
+    out
 }
 
 /// Taylor coefficients (−1)^k / (2k+1)! of sin, k = N..1, highest degree first.
@@ -79,6 +94,7 @@ const fn asin_taylor<const N: usize>() -> [f64; N] {
 const SIN64: [f64; 8] = sin_taylor::<8>();
 const COS64: [f64; 8] = cos_taylor::<8>();
 const ASIN64: [f64; 26] = asin_taylor::<26>();
+const SIN64_HALF_PI: [f64; 11] = sin_taylor::<11>();
 
 impl PolyReal for f64 {
     // Taylor series: on |r| ≤ π/4 the first omitted terms are below 1e-19; the arc-sine series
@@ -88,6 +104,8 @@ impl PolyReal for f64 {
     const ASIN: &'static [f64] = &ASIN64;
     const PIO2: [f64; 3] = [1.570_796_326_734_125_6, 6.077_100_506_506_192e-11, 2.022_266_248_795_950_6e-21];
     const SIN_LIMIT: f64 = 1.0e6;
+    // Taylor series to r²³: the first omitted term is below 6e-21 at π/2.
+    const SIN_HALF_PI: &'static [f64] = &SIN64_HALF_PI;
 }
 
 /// A register of `N` lanes of `S`, with the arithmetic the kernels need.
@@ -222,15 +240,22 @@ fn asin_small<L: Lanes>(x: L) -> L {
     (x * z).mul_add(horner(z, L::S::ASIN), x)
 }
 
-/// acos of d ∈ [0, 1].
+/// sin of |r| ≤ π/2 (no reduction; slightly beyond, the error grows smoothly).
+#[inline(always)]
+fn sin_half_pi<L: Lanes>(r: L) -> L {
+    let z = r * r;
+    (r * z).mul_add(horner(z, L::S::SIN_HALF_PI), r)
+}
+
+/// acos of d ∈ [0, 1]: 2 asin √((1 − d)/2) above ½, π/2 − asin d below; the one polynomial
+/// is evaluated once, on the argument each lane needs.
 #[inline(always)]
 pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
     let half = L::splat(L::S::HALF);
     let big = half.lt(d);
     let s = ((L::splat(L::S::ONE) - d) * half).sqrt();
-    let a_big = asin_small(s) * L::splat(L::S::TWO);
-    let a_small = L::splat(L::S::FRAC_PI_2) - asin_small(d);
-    L::select(big, a_big, a_small)
+    let a = asin_small(L::select(big, s, d));
+    L::select(big, a * L::splat(L::S::TWO), L::splat(L::S::FRAC_PI_2) - a)
 }
 
 /// Outputs of at least this many bytes are written with streaming stores (they bypass the
@@ -427,14 +452,25 @@ fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     let d = d.xor(flip);
     let linear = (one - L::splat(L::S::EPSILON)).lt(d);
     let theta = acos_unit(d);
-    let (s, _) = sin(theta);
-    let (sa, big_a) = sin((one - t) * theta);
-    let (sb, big_b) = sin(t * theta);
-    if L::any(big_a.or(big_b)) {
-        return None;
-    }
-    let wa = L::select(linear, one - t, sa / s);
-    let wb = L::select(linear, t, sb / s);
+    // sin θ from d, as the scalar path: (1 − d) is exact for d ≥ ½.
+    let inv_s = one / ((one - d) * (one + d)).sqrt();
+    let (ta, tb) = ((one - t) * theta, t * theta);
+    let (sa, sb) = if L::any(t.lt(zero).or(one.lt(t))) {
+        // Extrapolation: angles beyond [0, π/2] need the reduced sine.
+        let (sa, big_a) = sin(ta);
+        let (sb, big_b) = sin(tb);
+        if L::any(big_a.or(big_b)) {
+            return None;
+        }
+        (sa, sb)
+    } else {
+        // t ∈ [0, 1] and θ ∈ [0, π/2]: both angles are in [0, π/2].
+        (sin_half_pi(ta), sin_half_pi(tb))
+    };
+    // The ends exactly, as the scalar path returns them.
+    let (t0, t1) = (t.eq(zero), t.eq(one));
+    let wa = L::select(t0, one, L::select(t1, zero, L::select(linear, one - t, sa * inv_s)));
+    let wb = L::select(t0, zero, L::select(t1, one, L::select(linear, t, sb * inv_s)));
     Some([
         a[0].mul_add(wa, b[0] * wb),
         a[1].mul_add(wa, b[1] * wb),
