@@ -3,7 +3,7 @@
 //! against plain loops over each peer's own types, and ultraviolet's wide types (`Rotor3x8`,
 //! `Vec3x8`, structure-of-arrays by construction).
 //!
-//! Groups are `batch_<n>/<kernel>`. Each 16M group also times `copy`: a `copy_from_slice` of
+//! Groups are `batch_<n>/<kernel>` (f32) and `batch_f64_1024/<kernel>` (f64, in cache only). Each 16M group also times `copy`: a `copy_from_slice` of
 //! half the bytes the kernel reads plus writes, so copy and kernel move the same traffic and
 //! the report can give each kernel's speed as a fraction of the copy bandwidth.
 
@@ -13,7 +13,7 @@ use putar::batch::{self, Batch};
 use putar::{Mat3, Quat, Vec3};
 use putar_benches::{conv, Rng};
 use std::time::Duration;
-use ultraviolet::{f32x8, Bivec3x8, Rotor3x8, Slerp, Vec3x8};
+use ultraviolet::{f32x8, f64x4, Bivec3x8, DBivec3x4, DRotor3x4, DVec3x4, Rotor3x8, Slerp, Vec3x8};
 
 const T: f32 = 0.3;
 
@@ -354,9 +354,232 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
     let _ = batch::Backend::best();
 }
 
+/// ultraviolet f64 wide rotors (`DRotor3x4`) from 4 quaternions at a time.
+fn uv_wide_drotors(q: &[putar::DQuat]) -> Vec<DRotor3x4> {
+    q.chunks_exact(4)
+        .map(|c| {
+            let r: Vec<ultraviolet::DRotor3> = c.iter().map(|q| conv::uv_dr(*q)).collect();
+            let lane = |f: &dyn Fn(&ultraviolet::DRotor3) -> f64| {
+                f64x4::from([f(&r[0]), f(&r[1]), f(&r[2]), f(&r[3])])
+            };
+            DRotor3x4::new(
+                lane(&|r| r.s),
+                DBivec3x4::new(lane(&|r| r.bv.xy), lane(&|r| r.bv.xz), lane(&|r| r.bv.yz)),
+            )
+        })
+        .collect()
+}
+
+/// The f64 rows at 1,024 elements (in cache): groups `batch_f64_1024/<kernel>`, the same
+/// kernels and inputs (widened) as f32; ultraviolet's wide f64 type has 4 lanes
+/// (`ultraviolet_x4`).
+fn bench_f64(c: &mut Criterion) {
+    use putar::{DMat3, DQuat, DVec3};
+    let n = 1024;
+    let d = inputs(n);
+    let q: Vec<DQuat> = d.q.iter().map(pd).collect();
+    let r: Vec<DQuat> = d.r.iter().map(pd).collect();
+    let v: Vec<DVec3> = d.v.iter().map(vd).collect();
+    let best = Batch::best();
+    let scalar = Batch::scalar();
+    let t = black_box(T as f64);
+
+    let mut g = group(c, "batch_f64_1024/rotate_one".into(), n);
+    let q0 = q[0];
+    {
+        let mut out = vec![DVec3::ZERO; n];
+        g.bench_function("putar", |b| {
+            b.iter(|| best.rotate_vectors_into(black_box(q0), &v, &mut out).unwrap())
+        });
+        g.bench_function("putar_scalar", |b| {
+            b.iter(|| scalar.rotate_vectors_into(black_box(q0), &v, &mut out).unwrap())
+        });
+    }
+    {
+        let vv: Vec<glam::DVec3> = v.iter().map(|v| conv::glam_dv(*v)).collect();
+        let qq = black_box(conv::glam_dq(q0));
+        let mut out = vec![glam::DVec3::ZERO; n];
+        bench_loop!(g, "glam", out, |o, i| qq * vv[i]);
+    }
+    {
+        let vv: Vec<nalgebra::Vector3<f64>> = v.iter().map(|v| conv::na_dv(*v)).collect();
+        let qq = black_box(conv::na_dq(q0));
+        let mut out = vec![nalgebra::Vector3::zeros(); n];
+        bench_loop!(g, "nalgebra", out, |o, i| qq * vv[i]);
+    }
+    {
+        use cgmath::Rotation;
+        let vv: Vec<cgmath::Vector3<f64>> = v.iter().map(|v| conv::cg_dv(*v)).collect();
+        let qq = black_box(conv::cg_dq(q0));
+        let mut out = vec![cgmath::Vector3::new(0.0, 0.0, 0.0); n];
+        bench_loop!(g, "cgmath", out, |o, i| qq.rotate_vector(vv[i]));
+    }
+    {
+        let vv: Vec<ultraviolet::DVec3> = v.iter().map(|v| conv::uv_dv(*v)).collect();
+        let qq = black_box(conv::uv_dr(q0));
+        let mut out = vec![ultraviolet::DVec3::zero(); n];
+        bench_loop!(g, "ultraviolet", out, |o, i| qq * vv[i]);
+    }
+    {
+        let vv: Vec<DVec3x4> =
+            v.chunks_exact(4).map(|c| DVec3x4::from([0, 1, 2, 3].map(|k| conv::uv_dv(c[k])))).collect();
+        let qq = black_box(uv_wide_drotors(&[q0; 4])[0]);
+        let mut out = vec![DVec3x4::zero(); n / 4];
+        bench_loop!(g, "ultraviolet_x4", out, |o, i| qq * vv[i]);
+    }
+    g.finish();
+
+    let mut g = group(c, "batch_f64_1024/rotate_each".into(), n);
+    {
+        let mut out = vec![DVec3::ZERO; n];
+        g.bench_function("putar", |b| b.iter(|| best.rotate_each(&q, &v, &mut out).unwrap()));
+        g.bench_function("putar_scalar", |b| b.iter(|| scalar.rotate_each(&q, &v, &mut out).unwrap()));
+    }
+    {
+        let qq: Vec<glam::DQuat> = q.iter().map(|q| conv::glam_dq(*q)).collect();
+        let vv: Vec<glam::DVec3> = v.iter().map(|v| conv::glam_dv(*v)).collect();
+        let mut out = vec![glam::DVec3::ZERO; n];
+        bench_loop!(g, "glam", out, |o, i| qq[i] * vv[i]);
+    }
+    {
+        let qq: Vec<nalgebra::UnitQuaternion<f64>> = q.iter().map(|q| conv::na_dq(*q)).collect();
+        let vv: Vec<nalgebra::Vector3<f64>> = v.iter().map(|v| conv::na_dv(*v)).collect();
+        let mut out = vec![nalgebra::Vector3::zeros(); n];
+        bench_loop!(g, "nalgebra", out, |o, i| qq[i] * vv[i]);
+    }
+    {
+        use cgmath::Rotation;
+        let qq: Vec<cgmath::Quaternion<f64>> = q.iter().map(|q| conv::cg_dq(*q)).collect();
+        let vv: Vec<cgmath::Vector3<f64>> = v.iter().map(|v| conv::cg_dv(*v)).collect();
+        let mut out = vec![cgmath::Vector3::new(0.0, 0.0, 0.0); n];
+        bench_loop!(g, "cgmath", out, |o, i| qq[i].rotate_vector(vv[i]));
+    }
+    {
+        let qq: Vec<ultraviolet::DRotor3> = q.iter().map(|q| conv::uv_dr(*q)).collect();
+        let vv: Vec<ultraviolet::DVec3> = v.iter().map(|v| conv::uv_dv(*v)).collect();
+        let mut out = vec![ultraviolet::DVec3::zero(); n];
+        bench_loop!(g, "ultraviolet", out, |o, i| qq[i] * vv[i]);
+    }
+    {
+        let qq = uv_wide_drotors(&q);
+        let vv: Vec<DVec3x4> =
+            v.chunks_exact(4).map(|c| DVec3x4::from([0, 1, 2, 3].map(|k| conv::uv_dv(c[k])))).collect();
+        let mut out = vec![DVec3x4::zero(); n / 4];
+        bench_loop!(g, "ultraviolet_x4", out, |o, i| qq[i] * vv[i]);
+    }
+    g.finish();
+
+    for op in ["mul_pairs", "slerp_pairs"] {
+        let slerp = op == "slerp_pairs";
+        let mut g = group(c, format!("batch_f64_1024/{op}"), n);
+        {
+            let mut out = vec![DQuat::IDENTITY; n];
+            if slerp {
+                g.bench_function("putar", |b| b.iter(|| best.slerp_pairs(&q, &r, t, &mut out).unwrap()));
+                g.bench_function("putar_fast", |b| {
+                    b.iter(|| best.slerp_fast_pairs(&q, &r, t, &mut out).unwrap())
+                });
+                g.bench_function("putar_scalar", |b| {
+                    b.iter(|| scalar.slerp_pairs(&q, &r, t, &mut out).unwrap())
+                });
+            } else {
+                g.bench_function("putar", |b| b.iter(|| best.mul_pairs(&q, &r, &mut out).unwrap()));
+                g.bench_function("putar_scalar", |b| b.iter(|| scalar.mul_pairs(&q, &r, &mut out).unwrap()));
+            }
+        }
+        {
+            let a: Vec<glam::DQuat> = q.iter().map(|q| conv::glam_dq(*q)).collect();
+            let bq: Vec<glam::DQuat> = r.iter().map(|q| conv::glam_dq(*q)).collect();
+            let mut out = vec![glam::DQuat::IDENTITY; n];
+            if slerp {
+                bench_loop!(g, "glam", out, |o, i| a[i].slerp(bq[i], t));
+            } else {
+                bench_loop!(g, "glam", out, |o, i| a[i] * bq[i]);
+            }
+        }
+        {
+            let a: Vec<nalgebra::UnitQuaternion<f64>> = q.iter().map(|q| conv::na_dq(*q)).collect();
+            let bq: Vec<nalgebra::UnitQuaternion<f64>> = r.iter().map(|q| conv::na_dq(*q)).collect();
+            let mut out = vec![nalgebra::UnitQuaternion::identity(); n];
+            if slerp {
+                bench_loop!(g, "nalgebra", out, |o, i| a[i].slerp(&bq[i], t));
+            } else {
+                bench_loop!(g, "nalgebra", out, |o, i| a[i] * bq[i]);
+            }
+        }
+        {
+            let a: Vec<cgmath::Quaternion<f64>> = q.iter().map(|q| conv::cg_dq(*q)).collect();
+            let bq: Vec<cgmath::Quaternion<f64>> = r.iter().map(|q| conv::cg_dq(*q)).collect();
+            let mut out = vec![cgmath::Quaternion::new(1.0, 0.0, 0.0, 0.0); n];
+            if slerp {
+                bench_loop!(g, "cgmath", out, |o, i| a[i].slerp(bq[i], t));
+            } else {
+                bench_loop!(g, "cgmath", out, |o, i| a[i] * bq[i]);
+            }
+        }
+        {
+            let a: Vec<ultraviolet::DRotor3> = q.iter().map(|q| conv::uv_dr(*q)).collect();
+            let bq: Vec<ultraviolet::DRotor3> = r.iter().map(|q| conv::uv_dr(*q)).collect();
+            let mut out = vec![ultraviolet::DRotor3::identity(); n];
+            if slerp {
+                bench_loop!(g, "ultraviolet", out, |o, i| a[i].slerp(bq[i], t));
+            } else {
+                bench_loop!(g, "ultraviolet", out, |o, i| a[i] * bq[i]);
+            }
+        }
+        {
+            let a = uv_wide_drotors(&q);
+            let bq = uv_wide_drotors(&r);
+            let mut out = vec![DRotor3x4::identity(); n / 4];
+            let tw = f64x4::splat(t);
+            if slerp {
+                bench_loop!(g, "ultraviolet_x4", out, |o, i| a[i].slerp(bq[i], tw));
+            } else {
+                bench_loop!(g, "ultraviolet_x4", out, |o, i| a[i] * bq[i]);
+            }
+        }
+        g.finish();
+    }
+
+    let mut g = group(c, "batch_f64_1024/to_mat3".into(), n);
+    {
+        let mut out = vec![DMat3::ZERO; n];
+        g.bench_function("putar", |b| b.iter(|| best.quats_to_mat3(&q, &mut out).unwrap()));
+        g.bench_function("putar_scalar", |b| b.iter(|| scalar.quats_to_mat3(&q, &mut out).unwrap()));
+    }
+    {
+        let qq: Vec<glam::DQuat> = q.iter().map(|q| conv::glam_dq(*q)).collect();
+        let mut out = vec![glam::DMat3::ZERO; n];
+        bench_loop!(g, "glam", out, |o, i| glam::DMat3::from_quat(qq[i]));
+    }
+    {
+        let qq: Vec<nalgebra::UnitQuaternion<f64>> = q.iter().map(|q| conv::na_dq(*q)).collect();
+        let mut out = vec![nalgebra::Rotation3::identity(); n];
+        bench_loop!(g, "nalgebra", out, |o, i| qq[i].to_rotation_matrix());
+    }
+    {
+        use cgmath::SquareMatrix;
+        let qq: Vec<cgmath::Quaternion<f64>> = q.iter().map(|q| conv::cg_dq(*q)).collect();
+        let mut out = vec![cgmath::Matrix3::identity(); n];
+        bench_loop!(g, "cgmath", out, |o, i| cgmath::Matrix3::from(qq[i]));
+    }
+    {
+        let qq: Vec<ultraviolet::DRotor3> = q.iter().map(|q| conv::uv_dr(*q)).collect();
+        let mut out = vec![ultraviolet::DMat3::identity(); n];
+        bench_loop!(g, "ultraviolet", out, |o, i| qq[i].into_matrix());
+    }
+    {
+        let qq = uv_wide_drotors(&q);
+        let mut out = vec![ultraviolet::DMat3x4::identity(); n / 4];
+        bench_loop!(g, "ultraviolet_x4", out, |o, i| qq[i].into_matrix());
+    }
+    g.finish();
+}
+
 fn main() {
     let mut c = Criterion::default().configure_from_args();
     bench_size(&mut c, 1024, "1024");
+    bench_f64(&mut c);
     bench_size(&mut c, 1 << 24, "16M");
     c.final_summary();
 }

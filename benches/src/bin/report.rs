@@ -220,20 +220,30 @@ fn main() {
     }
 
     let mut targets: Vec<String> = Vec::new();
-    for label in ["1024", "16M"] {
+    // (size label, precision, group prefix, ultraviolet's wide type and its lane count)
+    let tables = [
+        ("1024", "f32", "batch_1024", "ultraviolet_x8", "`Rotor3x8`/`Vec3x8`", 8),
+        ("16M", "f32", "batch_16M", "ultraviolet_x8", "`Rotor3x8`/`Vec3x8`", 8),
+        ("1024", "f64", "batch_f64_1024", "ultraviolet_x4", "`DRotor3x4`/`DVec3x4`", 4),
+    ];
+    for (label, prec, prefix, wide, wide_types, wide_lanes) in tables {
+        if !res.keys().any(|k| k.starts_with(&format!("{prefix}/"))) {
+            continue;
+        }
         let big = label == "16M";
+        let xw = format!("x{wide_lanes}");
         // Threads of the split copy (rayon's pool, the one putar's `rayon` feature uses).
         let threads = res
             .iter()
-            .filter(|(k, _)| k.starts_with(&format!("batch_{label}/")))
+            .filter(|(k, _)| k.starts_with(&format!("{prefix}/")))
             .find_map(|(_, g)| threaded_copy(g).map(|(n, _)| n));
-        let _ = writeln!(md, "## Batch kernels, f32, {label} elements\n");
+        let _ = writeln!(md, "## Batch kernels, {prec}, {label} elements\n");
         let _ = writeln!(
             md,
             "Time per element. putar runs `putar::batch` (putar_scalar: the same functions on the scalar \
-             path); peers run a plain loop over their own types; ultraviolet_x8 uses its wide \
-             `Rotor3x8`/`Vec3x8` types (8 lanes per value). \"vs loop\" is the fastest plain peer loop / putar; \
-             \"vs x8\" is ultraviolet_x8 / putar.{}\n",
+             path); peers run a plain loop over their own types; {wide} uses its wide \
+             {wide_types} types ({wide_lanes} lanes per value). \"vs loop\" is the fastest plain peer loop / putar; \
+             \"vs {xw}\" is {wide} / putar.{}\n",
             if big {
                 match threads {
                     Some(n) => format!(
@@ -259,7 +269,7 @@ fn main() {
             let _ = write!(head, " {p} |");
             sep.push_str("---:|");
         }
-        head.push_str(" ultraviolet_x8 | vs loop | vs x8 |");
+        let _ = write!(head, " {wide} | vs loop | vs {xw} |");
         sep.push_str("---:|---:|---:|");
         if big {
             match threads {
@@ -275,7 +285,7 @@ fn main() {
         }
         let _ = writeln!(md, "{head}\n{sep}");
         for op in BATCH_OPS {
-            let Some(g) = res.get(&format!("batch_{label}/{op}")) else { continue };
+            let Some(g) = res.get(&format!("{prefix}/{op}")) else { continue };
             let Some(p) = g.get("putar") else { continue };
             let pt = p.per_element();
             let cell =
@@ -293,27 +303,29 @@ fn main() {
                 }
             }
             let vs_loop = best_loop / pt;
-            let x8 = g.get("ultraviolet_x8").map(|s| s.per_element() / pt);
+            let x8 = g.get(wide).map(|s| s.per_element() / pt);
             let _ = write!(
                 row,
                 " {} | {} | {} |",
-                cell("ultraviolet_x8"),
+                cell(wide),
                 if vs_loop < 2.0 { format!("**{vs_loop:.2}**") } else { format!("{vs_loop:.2}") },
                 x8.map(|r| if r < 1.0 { format!("**{r:.2}**") } else { format!("{r:.2}") })
                     .unwrap_or_else(|| "—".into())
             );
             if x8.is_some_and(|r| r < 1.0) {
                 behind.push(format!(
-                    "batch {label} `{op}`: behind ultraviolet_x8 (ratio {:.2})",
+                    "batch {prec} {label} `{op}`: behind {wide} (ratio {:.2})",
                     x8.unwrap_or(0.0)
                 ));
             }
             if vs_loop < 1.0 {
-                behind.push(format!("batch {label} `{op}`: behind {best_name}'s loop (ratio {vs_loop:.2})"));
+                behind.push(format!(
+                    "batch {prec} {label} `{op}`: behind {best_name}'s loop (ratio {vs_loop:.2})"
+                ));
             }
             if !big {
                 targets.push(format!(
-                    "- {} batch {label} `{op}` ≥ 2× the fastest peer loop ({best_name}): {vs_loop:.2}×",
+                    "- {} batch {prec} {label} `{op}` ≥ 2× the fastest peer loop ({best_name}): {vs_loop:.2}×",
                     if vs_loop >= 2.0 { "PASS" } else { "FAIL" }
                 ));
             }
@@ -338,7 +350,7 @@ fn main() {
                         if let Some(c) = mt {
                             let frac = c / pt;
                             targets.push(format!(
-                                "- {} batch 16M `{op}` ≥ 80% of copy bandwidth ({n} threads, as putar): {:.0}% \
+                                "- {} batch {prec} 16M `{op}` ≥ 80% of copy bandwidth ({n} threads, as putar): {:.0}% \
                                  (of the 1-thread copy: {})",
                                 if frac >= 0.8 { "PASS" } else { "FAIL" },
                                 frac * 100.0,
@@ -346,7 +358,7 @@ fn main() {
                             ));
                         } else {
                             targets.push(format!(
-                                "- FAIL batch 16M `{op}` ≥ 80% of copy bandwidth: no {n}-thread copy measured in this group"
+                                "- FAIL batch {prec} 16M `{op}` ≥ 80% of copy bandwidth: no {n}-thread copy measured in this group"
                             ));
                         }
                     }
@@ -354,7 +366,7 @@ fn main() {
                         let frac = c / pt;
                         let _ = write!(row, " {} | {:.0}% | {gbs:.1} |", fmt_ns(c), frac * 100.0);
                         targets.push(format!(
-                            "- {} batch 16M `{op}` ≥ 80% of copy bandwidth: {:.0}%",
+                            "- {} batch {prec} 16M `{op}` ≥ 80% of copy bandwidth: {:.0}%",
                             if frac >= 0.8 { "PASS" } else { "FAIL" },
                             frac * 100.0
                         ));
@@ -364,7 +376,7 @@ fn main() {
             }
             let _ = writeln!(md, "{row}");
         }
-        if let Some(g) = res.get(&format!("batch_{label}/slerp_pairs")) {
+        if let Some(g) = res.get(&format!("{prefix}/slerp_pairs")) {
             if let (Some(f), Some(p)) = (g.get("putar_fast"), g.get("putar")) {
                 let _ = writeln!(
                     md,
