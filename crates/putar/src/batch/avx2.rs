@@ -440,17 +440,28 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 4);
-        let mut e = [[0.0f64; 9]; 4];
-        for (k, reg) in r.iter().enumerate() {
-            let mut lanes = [0.0f64; 4];
-            // SAFETY: `lanes` holds four f64; AVX per the invariant.
-            unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), reg.0) };
-            for j in 0..4 {
-                e[j][k] = lanes[j];
+        let r = r.map(|x| x.0);
+        // Low halves hold matrices 0–1 (f64 0..18), high halves matrices 2–3 (f64 18..36).
+        // Pair h (f64 2h, 2h+1) of the first two matrices is entries (c, c+1) of matrix 0 or 1
+        // (one unpack), or (8, 0) across the boundary: one in-lane shuffle per pair.
+        let pairs = avx!([
+            _mm256_unpacklo_pd(r[0], r[1]),
+            _mm256_unpacklo_pd(r[2], r[3]),
+            _mm256_unpacklo_pd(r[4], r[5]),
+            _mm256_unpacklo_pd(r[6], r[7]),
+            _mm256_shuffle_pd::<0b1010>(r[8], r[0]),
+            _mm256_unpackhi_pd(r[1], r[2]),
+            _mm256_unpackhi_pd(r[3], r[4]),
+            _mm256_unpackhi_pd(r[5], r[6]),
+            _mm256_unpackhi_pd(r[7], r[8]),
+        ]);
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted);
+        // the writes cover 2h..2h+2 and 18+2h..20+2h, h < 9. AVX per the invariant.
+        unsafe {
+            for (h, x) in pairs.iter().enumerate() {
+                _mm256_storeu2_m128d(p.add(18 + 2 * h), p.add(2 * h), *x);
             }
-        }
-        for j in 0..4 {
-            out[j] = Matrix3::from_cols_flat(e[j]);
         }
     }
 }
