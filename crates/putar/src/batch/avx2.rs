@@ -119,6 +119,14 @@ impl Lanes for F32x8 {
         F32x8(avx!(_mm256_fmadd_ps(self.0, b.0, c.0)))
     }
     #[inline(always)]
+    fn mul_sub(self, b: Self, c: Self) -> Self {
+        F32x8(avx!(_mm256_fmsub_ps(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        F32x8(avx!(_mm256_fnmadd_ps(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
     fn sqrt(self) -> Self {
         F32x8(avx!(_mm256_sqrt_ps(self.0)))
     }
@@ -319,6 +327,14 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
         F64x4(avx!(_mm256_fmadd_pd(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn mul_sub(self, b: Self, c: Self) -> Self {
+        F64x4(avx!(_mm256_fmsub_pd(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        F64x4(avx!(_mm256_fnmadd_pd(self.0, b.0, c.0)))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {

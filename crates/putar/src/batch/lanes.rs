@@ -119,6 +119,16 @@ pub(crate) trait Lanes:
     fn splat(x: Self::S) -> Self;
     /// self · b + c, fused where the backend has FMA.
     fn mul_add(self, b: Self, c: Self) -> Self;
+    /// self · b − c, fused where the backend has FMA.
+    #[inline(always)]
+    fn mul_sub(self, b: Self, c: Self) -> Self {
+        self * b - c
+    }
+    /// c − self · b, fused where the backend has FMA.
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        c - self * b
+    }
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     /// Lane masks are registers with all bits set (true) or clear (false).
@@ -645,20 +655,21 @@ pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>
                 L::prefetch(i.as_ptr().wrapping_add(PREFETCH_ELEMS));
             }
             let [x, y, z, w] = L::load_quat(i);
+            // `Quaternion::to_mat3`'s formulas with the products fused into the sums (19
+            // operations instead of 24; a few ulp from the scalar path).
             let (x2, y2, z2) = (x + x, y + y, z + z);
-            let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-            let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+            let (one_yy, one_zz) = (one - y * y2, one - z * z2);
             let (wx, wy, wz) = (w * x2, w * y2, w * z2);
             let m = [
-                one - (yy + zz),
-                xy + wz,
-                xz - wy,
-                xy - wz,
-                one - (xx + zz),
-                yz + wx,
-                xz + wy,
-                yz - wx,
-                one - (xx + yy),
+                y.neg_mul_add(y2, one_zz),
+                x.mul_add(y2, wz),
+                x.mul_sub(z2, wy),
+                x.mul_sub(y2, wz),
+                x.neg_mul_add(x2, one_zz),
+                y.mul_add(z2, wx),
+                x.mul_add(z2, wy),
+                y.mul_sub(z2, wx),
+                x.neg_mul_add(x2, one_yy),
             ];
             if STREAM {
                 L::stream_mat3(m, o)
