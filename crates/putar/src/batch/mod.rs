@@ -8,7 +8,10 @@
 //! SSE2 otherwise; elsewhere the scalar path, which is also the reference every SIMD path is
 //! tested against. [`Batch::new`] picks a backend explicitly; the free functions use
 //! [`Batch::best`]. With the `rayon` feature, slices of 65,536 elements or more are split
-//! across threads.
+//! across threads. Outputs of 16 MB or more of the f32 SIMD paths of `rotate_vectors_into`,
+//! `rotate_each`, `mul_pairs`, the pair interpolations with one `t`, and `quats_to_mat3` are
+//! written with streaming (cache-bypassing) stores, also when the `rayon` split cuts them
+//! into smaller pieces.
 //!
 //! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
 //! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
