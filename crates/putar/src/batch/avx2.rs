@@ -284,6 +284,44 @@ impl Lanes for F32x8 {
         }
     }
     #[inline(always)]
+    fn load_quat_any(q: &[Quaternion<f32>]) -> [Self; 4] {
+        assert!(q.len() >= 8);
+        let p = q.as_ptr() as *const f32;
+        // SAFETY: 32 contiguous f32 in bounds (asserted); row k holds quaternions 2k and 2k+1,
+        // so after the in-lane transpose the low halves hold quaternions 0, 2, 4, 6 and the
+        // high halves 1, 3, 5, 7 (whole 256-bit loads, no inserts). AVX per the invariant.
+        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu_ps(p.add(8 * k))) };
+        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+    }
+    #[inline(always)]
+    fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); row k is quaternions 2k,
+        // 2k+1 (the order of `load_quat_any`). AVX per the invariant.
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm256_storeu_ps(p.add(8 * k), *row);
+            }
+        }
+    }
+    #[inline(always)]
+    fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        // SAFETY: 32 f32 in bounds (asserted), each 128-bit half 16-byte aligned. AVX per the
+        // invariant.
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm_stream_ps(p.add(8 * k), _mm256_castps256_ps128(*row));
+                _mm_stream_ps(p.add(8 * k + 4), _mm256_extractf128_ps::<1>(*row));
+            }
+        }
+    }
+    #[inline(always)]
     fn load_mat3(m: &[Matrix3<f32>]) -> [Self; 9] {
         assert!(m.len() >= 8);
         let p = m.as_ptr() as *const f32;

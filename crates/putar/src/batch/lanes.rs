@@ -179,6 +179,23 @@ pub(crate) trait Lanes:
     fn load_quat(q: &[Quaternion<Self::S>]) -> [Self; 4];
     /// Stores x, y, z, w registers as `N` quaternions.
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]);
+    /// As `load_quat`, with the quaternions in a lane order of the backend's choosing (the
+    /// cheapest to transpose). Only for kernels whose lanes are independent and whose results
+    /// go back through `store_quat_any` / `stream_quat_any`, which undo the same order.
+    #[inline(always)]
+    fn load_quat_any(q: &[Quaternion<Self::S>]) -> [Self; 4] {
+        Self::load_quat(q)
+    }
+    /// Inverse of `load_quat_any`.
+    #[inline(always)]
+    fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::store_quat(r, out)
+    }
+    /// As `store_quat_any` with streaming stores; `out` starts on a 16-byte boundary.
+    #[inline(always)]
+    fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::stream_quat(r, out)
+    }
     /// `N` matrices as nine registers in memory order (column-major: m00, m10, m20, m01, …).
     fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
     /// Stores nine registers in memory order as `N` matrices.
@@ -433,11 +450,11 @@ pub(crate) fn mul_pairs<L: Lanes>(
                 L::prefetch(x.as_ptr().wrapping_add(PREFETCH_ELEMS));
                 L::prefetch(y.as_ptr().wrapping_add(PREFETCH_ELEMS));
             }
-            let r = mul_lanes(L::load_quat(x), L::load_quat(y));
+            let r = mul_lanes(L::load_quat_any(x), L::load_quat_any(y));
             if STREAM {
-                L::stream_quat(r, o)
+                L::stream_quat_any(r, o)
             } else {
-                L::store_quat(r, o)
+                L::store_quat_any(r, o)
             }
         }
         scalar::mul_pairs(ca.remainder(), cb.remainder(), co.into_remainder());
@@ -574,9 +591,10 @@ macro_rules! pairs_kernel {
                 let mut cb = b.chunks_exact(L::N);
                 let mut co = out.chunks_exact_mut(L::N);
                 for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-                    match $lanes(L::load_quat(x), L::load_quat(y), tv) {
-                        Some(r) if STREAM => L::stream_quat(r, o),
-                        Some(r) => L::store_quat(r, o),
+                    // One t for all lanes, so any lane order of the quaternions will do.
+                    match $lanes(L::load_quat_any(x), L::load_quat_any(y), tv) {
+                        Some(r) if STREAM => L::stream_quat_any(r, o),
+                        Some(r) => L::store_quat_any(r, o),
                         None => scalar::$scalar(x, y, t, o),
                     }
                 }
