@@ -3,9 +3,13 @@
 //! against plain loops over each peer's own types, and ultraviolet's wide types (`Rotor3x8`,
 //! `Vec3x8`, structure-of-arrays by construction).
 //!
-//! Groups are `batch_<n>/<kernel>` (f32) and `batch_f64_1024/<kernel>` (f64, in cache only). Each 16M group also times `copy`: a `copy_from_slice` of
-//! half the bytes the kernel reads plus writes, so copy and kernel move the same traffic and
-//! the report can give each kernel's speed as a fraction of the copy bandwidth.
+//! Groups are `batch_<n>/<kernel>` (f32) and `batch_f64_1024/<kernel>` (f64, in cache only).
+//! putar is built with its `rayon` feature, so the 16M slices are split across rayon's threads
+//! (the peers' loops run on one). Each 16M group also times two copies of half the bytes the
+//! kernel reads plus writes (so copy and kernel move the same traffic): `copy`, a
+//! `copy_from_slice` on one thread, and `copy_<N>threads`, the same split into N equal pieces
+//! on rayon's N threads. The report judges the bandwidth target against the copy on as many
+//! threads as putar used and shows both.
 
 use criterion::measurement::WallTime;
 use criterion::{black_box, BenchmarkGroup, Criterion, Throughput};
