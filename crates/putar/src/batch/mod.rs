@@ -970,6 +970,39 @@ mod tests {
     use alloc::vec;
     use alloc::vec::Vec;
 
+    /// The streaming flag of a split call is set only while its pieces run: afterwards no
+    /// thread of the pool (nor the caller) still has it, so later small calls keep ordinary
+    /// stores; during a large call every piece sees it, during a small split call none does.
+    #[cfg(feature = "rayon")]
+    #[test]
+    fn large_output_flag_is_scoped_to_the_split_call() {
+        use core::sync::atomic::{AtomicUsize, Ordering};
+        let flags = |large: bool| {
+            let (seen, pieces) = (AtomicUsize::new(0), AtomicUsize::new(0));
+            let n = if large {
+                lanes::STREAM_MIN_BYTES / core::mem::size_of::<Vec3>() + 5
+            } else {
+                PARALLEL_MIN_LEN + 5
+            };
+            let v = vec![Vec3::X; n];
+            let mut out = vec![Vec3::ZERO; n];
+            let f = |_: &[Vec3], _: &mut [Vec3]| {
+                pieces.fetch_add(1, Ordering::Relaxed);
+                if piece_of_large_output() {
+                    seen.fetch_add(1, Ordering::Relaxed);
+                }
+            };
+            split_run!(f, [&v[..]], &mut out[..]);
+            (seen.into_inner(), pieces.into_inner())
+        };
+        let (seen, pieces) = flags(true);
+        assert!(pieces > 1);
+        assert_eq!(seen, pieces);
+        assert_eq!(flags(false).0, 0);
+        assert!(!piece_of_large_output());
+        assert!(rayon::broadcast(|_| piece_of_large_output()).iter().all(|f| !f));
+    }
+
     /// Outputs over 16 MB take the streaming-store path (after a scalar head that aligns the
     /// output). The kernel tables are called directly, so the `rayon` split (which would cut the
     /// output into small pieces) does not hide the path. Starts 1 and 2 elements into the
