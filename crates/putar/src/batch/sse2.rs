@@ -479,17 +479,28 @@ impl Lanes for F64x2 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 2);
-        let mut a = [0.0f64; 9];
-        let mut b = [0.0f64; 9];
-        for k in 0..9 {
-            let mut pair = [0.0f64; 2];
-            // SAFETY: `pair` holds two f64.
-            unsafe { _mm_storeu_pd(pair.as_mut_ptr(), r[k].0) };
-            a[k] = pair[0];
-            b[k] = pair[1];
+        let r = r.map(|x| x.0);
+        // Pair h (f64 2h, 2h+1) of the two matrices is entries (c, c+1) of matrix 0 or 1 (one
+        // unpack), or (8, 0) across the boundary.
+        let pairs = sse!([
+            _mm_unpacklo_pd(r[0], r[1]),
+            _mm_unpacklo_pd(r[2], r[3]),
+            _mm_unpacklo_pd(r[4], r[5]),
+            _mm_unpacklo_pd(r[6], r[7]),
+            _mm_shuffle_pd::<0b10>(r[8], r[0]),
+            _mm_unpackhi_pd(r[1], r[2]),
+            _mm_unpackhi_pd(r[3], r[4]),
+            _mm_unpackhi_pd(r[5], r[6]),
+            _mm_unpackhi_pd(r[7], r[8]),
+        ]);
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 2 repr(C) matrices are 18 contiguous f64 of the exclusive slice (asserted);
+        // pair h covers f64 2h..2h+2, h < 9.
+        unsafe {
+            for (h, x) in pairs.iter().enumerate() {
+                _mm_storeu_pd(p.add(2 * h), *x);
+            }
         }
-        out[0] = Matrix3::from_cols_flat(a);
-        out[1] = Matrix3::from_cols_flat(b);
     }
 }
 
@@ -499,15 +510,6 @@ impl<T: crate::Real> Matrix3<T> {
     pub(crate) fn to_cols_flat(self) -> [T; 9] {
         let (a, b, c) = (self.x_axis, self.y_axis, self.z_axis);
         [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
-    }
-    /// From nine entries in memory (column-major) order.
-    #[inline(always)]
-    pub(crate) fn from_cols_flat(e: [T; 9]) -> Self {
-        Matrix3::from_cols(
-            Vector3::new(e[0], e[1], e[2]),
-            Vector3::new(e[3], e[4], e[5]),
-            Vector3::new(e[6], e[7], e[8]),
-        )
     }
 }
 
