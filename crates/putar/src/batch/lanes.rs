@@ -289,8 +289,21 @@ pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
 /// caches, so the output is not read first): far beyond the last-level cache of today's CPUs.
 pub(crate) const STREAM_MIN_BYTES: usize = 16 << 20;
 
-/// How far ahead (in elements) the streaming loops prefetch their inputs.
-const PREFETCH_ELEMS: usize = 64;
+/// How far ahead (in bytes) the streaming loops prefetch their inputs.
+const PREFETCH_BYTES: usize = 4096;
+
+/// Prefetches the cache lines `PREFETCH_BYTES` beyond the start of this group of inputs,
+/// as many lines as the group spans (a hint: never faults, any address is fine).
+#[inline(always)]
+fn prefetch_ahead<L: Lanes, E>(group: &[E]) {
+    let bytes = core::mem::size_of_val(group);
+    let p = (group.as_ptr() as *const u8).wrapping_add(PREFETCH_BYTES);
+    let mut off = 0;
+    while off < bytes {
+        L::prefetch(p.wrapping_add(off));
+        off += 64;
+    }
+}
 
 /// For a large output: how many leading elements to write with the scalar path so that the
 /// rest starts on a 16-byte boundary (`None`: use ordinary stores).
@@ -355,7 +368,7 @@ pub(crate) fn rotate_into<L: Lanes>(q: Quaternion<L::S>, v: &[Vector3<L::S>], ou
         let mut co = out.chunks_exact_mut(L::N);
         for (i, o) in (&mut ci).zip(&mut co) {
             if STREAM {
-                L::prefetch(i.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                prefetch_ahead::<L, _>(i);
             }
             let r = rotate_lanes(qs, L::load_vec3(i));
             if STREAM {
@@ -403,8 +416,8 @@ pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>],
         let mut co = out.chunks_exact_mut(L::N);
         for ((a, b), o) in (&mut cq).zip(&mut cv).zip(&mut co) {
             if STREAM {
-                L::prefetch(a.as_ptr().wrapping_add(PREFETCH_ELEMS));
-                L::prefetch(b.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                prefetch_ahead::<L, _>(a);
+                prefetch_ahead::<L, _>(b);
             }
             let r = rotate_lanes(L::load_quat(a), L::load_vec3(b));
             if STREAM {
@@ -447,8 +460,8 @@ pub(crate) fn mul_pairs<L: Lanes>(
         let mut co = out.chunks_exact_mut(L::N);
         for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
             if STREAM {
-                L::prefetch(x.as_ptr().wrapping_add(PREFETCH_ELEMS));
-                L::prefetch(y.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                prefetch_ahead::<L, _>(x);
+                prefetch_ahead::<L, _>(y);
             }
             let r = mul_lanes(L::load_quat_any(x), L::load_quat_any(y));
             if STREAM {
@@ -591,6 +604,10 @@ macro_rules! pairs_kernel {
                 let mut cb = b.chunks_exact(L::N);
                 let mut co = out.chunks_exact_mut(L::N);
                 for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+                    if STREAM {
+                        prefetch_ahead::<L, _>(x);
+                        prefetch_ahead::<L, _>(y);
+                    }
                     // One t for all lanes, so any lane order of the quaternions will do.
                     match $lanes(L::load_quat_any(x), L::load_quat_any(y), tv) {
                         Some(r) if STREAM => L::stream_quat_any(r, o),
@@ -670,7 +687,7 @@ pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>
         let mut co = out.chunks_exact_mut(L::N);
         for (i, o) in (&mut cq).zip(&mut co) {
             if STREAM {
-                L::prefetch(i.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                prefetch_ahead::<L, _>(i);
             }
             let [x, y, z, w] = L::load_quat(i);
             // `Quaternion::to_mat3`'s formulas with the products fused into the sums (19
