@@ -227,6 +227,13 @@ impl Lanes for F32x4 {
         unsafe { _mm_prefetch::<_MM_HINT_T0>(p as *const i8) }
     }
     #[inline(always)]
+    fn prefetch_write<E>(p: *const E) {
+        // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
+        // whatever the address. (Without the PRFCHW target feature this is a read prefetch,
+        // which also brings the line into L1 ahead of the stores.)
+        unsafe { _mm_prefetch::<_MM_HINT_ET0>(p as *const i8) }
+    }
+    #[inline(always)]
     fn fence() {
         sse!(_mm_sfence())
     }
