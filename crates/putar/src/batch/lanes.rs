@@ -295,10 +295,22 @@ pub(crate) const STREAM_MIN_BYTES: usize = 16 << 20;
 /// How far ahead (in bytes) the streaming loops prefetch their inputs.
 const PREFETCH_BYTES: usize = 4096;
 
-/// How far ahead (in bytes) `to_mat3` prefetches its output lines for writing when the
-/// output is cached: its output is 2.25× its input, so at 1,024 elements the two no longer fit
-/// in L1 and the stores wait on lines coming from L2 (≈ 8% faster there with the hint).
+/// How far ahead (in bytes) `to_mat3` and `mul_pairs` prefetch their output lines for writing
+/// when the output is cached: at 1,024 elements their inputs and outputs no longer fit in L1
+/// together, and the stores wait on lines coming from L2 (≈ 8% faster there with the hint).
 const PREFETCH_WRITE_BYTES: usize = 1152;
+
+/// Prefetches for writing the lines `PREFETCH_WRITE_BYTES` beyond this group of outputs.
+#[inline(always)]
+fn prefetch_write_ahead<L: Lanes, E>(group: &[E]) {
+    let bytes = core::mem::size_of_val(group);
+    let p = (group.as_ptr() as *const u8).wrapping_add(PREFETCH_WRITE_BYTES);
+    let mut off = 0;
+    while off < bytes {
+        L::prefetch_write(p.wrapping_add(off));
+        off += 64;
+    }
+}
 
 /// Prefetches the cache lines `PREFETCH_BYTES` beyond the start of this group of inputs,
 /// as many lines as the group spans (a hint: never faults, any address is fine).
@@ -470,6 +482,8 @@ pub(crate) fn mul_pairs<L: Lanes>(
             if STREAM {
                 prefetch_ahead::<L, _>(x);
                 prefetch_ahead::<L, _>(y);
+            } else {
+                prefetch_write_ahead::<L, _>(o);
             }
             let r = mul_lanes(L::load_quat_any(x), L::load_quat_any(y));
             if STREAM {
@@ -697,12 +711,7 @@ pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>
             if STREAM {
                 prefetch_ahead::<L, _>(i);
             } else {
-                let ahead = (o.as_ptr() as *const u8).wrapping_add(PREFETCH_WRITE_BYTES);
-                let mut off = 0;
-                while off < core::mem::size_of_val(o) {
-                    L::prefetch_write(ahead.wrapping_add(off));
-                    off += 64;
-                }
+                prefetch_write_ahead::<L, _>(o);
                 let ahead = (i.as_ptr() as *const u8).wrapping_add(PREFETCH_WRITE_BYTES / 2);
                 L::prefetch(ahead);
                 L::prefetch(ahead.wrapping_add(64));
