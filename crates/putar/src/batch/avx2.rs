@@ -426,6 +426,17 @@ impl Lanes for F64x4 {
         F64x4(avx!(_mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0)))
     }
     #[inline(always)]
+    fn prefetch<E>(p: *const E) {
+        // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
+        // whatever the address.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p as *const i8) }
+    }
+    #[inline(always)]
+    fn prefetch_write<E>(p: *const E) {
+        // SAFETY: as `prefetch` (a read prefetch without the PRFCHW target feature).
+        unsafe { _mm_prefetch::<_MM_HINT_ET0>(p as *const i8) }
+    }
+    #[inline(always)]
     fn load(s: &[f64]) -> Self {
         assert!(s.len() >= 4);
         // SAFETY: four f64 in bounds (asserted); AVX per the module invariant.
