@@ -118,6 +118,15 @@ fn batch_bytes(op: &str) -> f64 {
     }
 }
 
+/// The multi-threaded copy of a 16M group: its function id is `copy_<N>threads`; returns N
+/// and the sample.
+fn threaded_copy(g: &BTreeMap<String, Sample>) -> Option<(usize, Sample)> {
+    g.iter().find_map(|(name, s)| {
+        let n = name.strip_prefix("copy_")?.strip_suffix("threads")?.parse().ok()?;
+        Some((n, *s))
+    })
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -211,20 +220,47 @@ fn main() {
     }
 
     let mut targets: Vec<String> = Vec::new();
-    for label in ["1024", "16M"] {
+    // (size label, precision, group prefix, ultraviolet's wide type and its lane count)
+    let tables = [
+        ("1024", "f32", "batch_1024", "ultraviolet_x8", "`Rotor3x8`/`Vec3x8`", 8),
+        ("16M", "f32", "batch_16M", "ultraviolet_x8", "`Rotor3x8`/`Vec3x8`", 8),
+        ("1024", "f64", "batch_f64_1024", "ultraviolet_x4", "`DRotor3x4`/`DVec3x4`", 4),
+    ];
+    for (label, prec, prefix, wide, wide_types, wide_lanes) in tables {
+        if !res.keys().any(|k| k.starts_with(&format!("{prefix}/"))) {
+            continue;
+        }
         let big = label == "16M";
-        let _ = writeln!(md, "## Batch kernels, f32, {label} elements\n");
+        let xw = format!("x{wide_lanes}");
+        // Threads of the split copy (rayon's pool, the one putar's `rayon` feature uses).
+        let threads = res
+            .iter()
+            .filter(|(k, _)| k.starts_with(&format!("{prefix}/")))
+            .find_map(|(_, g)| threaded_copy(g).map(|(n, _)| n));
+        let _ = writeln!(md, "## Batch kernels, {prec}, {label} elements\n");
         let _ = writeln!(
             md,
             "Time per element. putar runs `putar::batch` (putar_scalar: the same functions on the scalar \
-             path); peers run a plain loop over their own types; ultraviolet_x8 uses its wide \
-             `Rotor3x8`/`Vec3x8` types (8 lanes per value). \"vs loop\" is the fastest plain peer loop / putar; \
-             \"vs x8\" is ultraviolet_x8 / putar.{}\n",
+             path); peers run a plain loop over their own types; {wide} uses its wide \
+             {wide_types} types ({wide_lanes} lanes per value). \"vs loop\" is the fastest plain peer loop / putar; \
+             \"vs {xw}\" is {wide} / putar.{}\n",
             if big {
-                " \"of copy\" is putar's traffic (bytes read + written) per second as a fraction of a \
-                 `copy_from_slice` moving the same number of bytes in the same run."
+                match threads {
+                    Some(n) => format!(
+                        " putar runs with its `rayon` feature, which splits these slices across {n} threads \
+                         (the peers' loops run on one). \"copy\" is a `copy_from_slice` on one thread, \
+                         \"copy ×{n}\" the same copy split into {n} equal pieces copied in parallel on the \
+                         same thread pool; both move the bytes the kernel reads plus writes. \"of copy ×{n}\" \
+                         is putar's traffic per second as a fraction of the {n}-thread copy's: the 80% target \
+                         is judged against it (same thread count as putar); \"of copy ×1\" is the fraction of \
+                         the single-thread copy, for reference."
+                    ),
+                    None => " \"of copy\" is putar's traffic (bytes read + written) per second as a fraction of a \
+                         `copy_from_slice` moving the same number of bytes in the same run."
+                        .to_string(),
+                }
             } else {
-                ""
+                String::new()
             }
         );
         let mut head = String::from("| kernel | putar | putar_scalar |");
@@ -233,15 +269,23 @@ fn main() {
             let _ = write!(head, " {p} |");
             sep.push_str("---:|");
         }
-        head.push_str(" ultraviolet_x8 | vs loop | vs x8 |");
+        let _ = write!(head, " {wide} | vs loop | vs {xw} |");
         sep.push_str("---:|---:|---:|");
         if big {
-            head.push_str(" copy | of copy | GB/s |");
-            sep.push_str("---:|---:|---:|");
+            match threads {
+                Some(n) => {
+                    let _ = write!(head, " copy | copy ×{n} | of copy ×{n} | of copy ×1 | GB/s |");
+                    sep.push_str("---:|---:|---:|---:|---:|");
+                }
+                None => {
+                    head.push_str(" copy | of copy | GB/s |");
+                    sep.push_str("---:|---:|---:|");
+                }
+            }
         }
         let _ = writeln!(md, "{head}\n{sep}");
         for op in BATCH_OPS {
-            let Some(g) = res.get(&format!("batch_{label}/{op}")) else { continue };
+            let Some(g) = res.get(&format!("{prefix}/{op}")) else { continue };
             let Some(p) = g.get("putar") else { continue };
             let pt = p.per_element();
             let cell =
@@ -259,51 +303,80 @@ fn main() {
                 }
             }
             let vs_loop = best_loop / pt;
-            let x8 = g.get("ultraviolet_x8").map(|s| s.per_element() / pt);
+            let x8 = g.get(wide).map(|s| s.per_element() / pt);
             let _ = write!(
                 row,
                 " {} | {} | {} |",
-                cell("ultraviolet_x8"),
+                cell(wide),
                 if vs_loop < 2.0 { format!("**{vs_loop:.2}**") } else { format!("{vs_loop:.2}") },
                 x8.map(|r| if r < 1.0 { format!("**{r:.2}**") } else { format!("{r:.2}") })
                     .unwrap_or_else(|| "—".into())
             );
             if x8.is_some_and(|r| r < 1.0) {
                 behind.push(format!(
-                    "batch {label} `{op}`: behind ultraviolet_x8 (ratio {:.2})",
+                    "batch {prec} {label} `{op}`: behind {wide} (ratio {:.2})",
                     x8.unwrap_or(0.0)
                 ));
             }
             if vs_loop < 1.0 {
-                behind.push(format!("batch {label} `{op}`: behind {best_name}'s loop (ratio {vs_loop:.2})"));
+                behind.push(format!(
+                    "batch {prec} {label} `{op}`: behind {best_name}'s loop (ratio {vs_loop:.2})"
+                ));
             }
             if !big {
                 targets.push(format!(
-                    "- {} batch {label} `{op}` ≥ 2× the fastest peer loop ({best_name}): {vs_loop:.2}×",
+                    "- {} batch {prec} {label} `{op}` ≥ 2× the fastest peer loop ({best_name}): {vs_loop:.2}×",
                     if vs_loop >= 2.0 { "PASS" } else { "FAIL" }
                 ));
             }
             if big {
                 let copy = g.get("copy").map(|s| s.per_element());
                 let bytes = batch_bytes(op);
-                match copy {
-                    Some(c) => {
-                        // The copy moved the same bytes per element as the kernel.
+                let gbs = bytes / pt;
+                // Each copy moved the same bytes per element as the kernel, so time ratios are
+                // bandwidth ratios.
+                match (threads, copy) {
+                    (Some(n), _) => {
+                        let mt = threaded_copy(g).filter(|(k, _)| *k == n).map(|(_, s)| s.per_element());
+                        let pct = |c: Option<f64>| c.map(|c| format!("{:.0}%", 100.0 * c / pt));
+                        let _ = write!(
+                            row,
+                            " {} | {} | {} | {} | {gbs:.1} |",
+                            copy.map(fmt_ns).unwrap_or_else(|| "—".into()),
+                            mt.map(fmt_ns).unwrap_or_else(|| "—".into()),
+                            pct(mt).unwrap_or_else(|| "—".into()),
+                            pct(copy).unwrap_or_else(|| "—".into()),
+                        );
+                        if let Some(c) = mt {
+                            let frac = c / pt;
+                            targets.push(format!(
+                                "- {} batch {prec} 16M `{op}` ≥ 80% of copy bandwidth ({n} threads, as putar): {:.0}% \
+                                 (of the 1-thread copy: {})",
+                                if frac >= 0.8 { "PASS" } else { "FAIL" },
+                                frac * 100.0,
+                                pct(copy).unwrap_or_else(|| "—".into())
+                            ));
+                        } else {
+                            targets.push(format!(
+                                "- FAIL batch {prec} 16M `{op}` ≥ 80% of copy bandwidth: no {n}-thread copy measured in this group"
+                            ));
+                        }
+                    }
+                    (None, Some(c)) => {
                         let frac = c / pt;
-                        let gbs = bytes / pt;
                         let _ = write!(row, " {} | {:.0}% | {gbs:.1} |", fmt_ns(c), frac * 100.0);
                         targets.push(format!(
-                            "- {} batch 16M `{op}` ≥ 80% of copy bandwidth: {:.0}%",
+                            "- {} batch {prec} 16M `{op}` ≥ 80% of copy bandwidth: {:.0}%",
                             if frac >= 0.8 { "PASS" } else { "FAIL" },
                             frac * 100.0
                         ));
                     }
-                    None => row.push_str(" — | — | — |"),
+                    (None, None) => row.push_str(" — | — | — |"),
                 }
             }
             let _ = writeln!(md, "{row}");
         }
-        if let Some(g) = res.get(&format!("batch_{label}/slerp_pairs")) {
+        if let Some(g) = res.get(&format!("{prefix}/slerp_pairs")) {
             if let (Some(f), Some(p)) = (g.get("putar_fast"), g.get("putar")) {
                 let _ = writeln!(
                     md,
@@ -340,7 +413,8 @@ fn main() {
     let _ = writeln!(
         md,
         "Single operations: no slower than glam, faster than nalgebra and cgmath (only failures listed). \
-         Batch: ≥ 2× the fastest peer loop at 1,024 elements, ≥ 80% of copy bandwidth at 16M.\n"
+         Batch: ≥ 2× the fastest peer loop at 1,024 elements, ≥ 80% of copy bandwidth at 16M \
+         (against the copy on as many threads as putar used).\n"
     );
     if targets.iter().all(|t| t.starts_with("- PASS")) {
         let _ = writeln!(md, "All single-operation rows meet their targets.\n");

@@ -8,7 +8,7 @@
 #![allow(unsafe_code)]
 
 use super::lanes::Lanes;
-use super::sse2::{deinterleave3_body, interleave3_body, sh};
+use super::sse2::{deinterleave3_body, interleave3_body, mat3_chunks_body, sh};
 use crate::{Matrix3, Quaternion, Vector3};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -117,6 +117,14 @@ impl Lanes for F32x8 {
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
         F32x8(avx!(_mm256_fmadd_ps(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn mul_sub(self, b: Self, c: Self) -> Self {
+        F32x8(avx!(_mm256_fmsub_ps(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        F32x8(avx!(_mm256_fnmadd_ps(self.0, b.0, c.0)))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -229,10 +237,33 @@ impl Lanes for F32x8 {
         }
     }
     #[inline(always)]
+    fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
+        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every chunk goes to a
+        // 16-byte aligned address (start asserted, offsets multiples of 4 f32). AVX per the
+        // invariant.
+        unsafe {
+            for (h, c) in chunks.iter().enumerate() {
+                _mm_stream_ps(p.add(4 * h), _mm256_castps256_ps128(*c));
+                _mm_stream_ps(p.add(36 + 4 * h), _mm256_extractf128_ps::<1>(*c));
+            }
+        }
+    }
+    #[inline(always)]
     fn prefetch<E>(p: *const E) {
         // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
         // whatever the address.
         unsafe { _mm_prefetch::<_MM_HINT_T0>(p as *const i8) }
+    }
+    #[inline(always)]
+    fn prefetch_write<E>(p: *const E) {
+        // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
+        // whatever the address. (Without the PRFCHW target feature this is a read prefetch,
+        // which also brings the line into L1 ahead of the stores.)
+        unsafe { _mm_prefetch::<_MM_HINT_ET0>(p as *const i8) }
     }
     #[inline(always)]
     fn fence() {
@@ -260,6 +291,44 @@ impl Lanes for F32x8 {
         }
     }
     #[inline(always)]
+    fn load_quat_any(q: &[Quaternion<f32>]) -> [Self; 4] {
+        assert!(q.len() >= 8);
+        let p = q.as_ptr() as *const f32;
+        // SAFETY: 32 contiguous f32 in bounds (asserted); row k holds quaternions 2k and 2k+1,
+        // so after the in-lane transpose the low halves hold quaternions 0, 2, 4, 6 and the
+        // high halves 1, 3, 5, 7 (whole 256-bit loads, no inserts). AVX per the invariant.
+        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu_ps(p.add(8 * k))) };
+        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+    }
+    #[inline(always)]
+    fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); row k is quaternions 2k,
+        // 2k+1 (the order of `load_quat_any`). AVX per the invariant.
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm256_storeu_ps(p.add(8 * k), *row);
+            }
+        }
+    }
+    #[inline(always)]
+    fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        // SAFETY: 32 f32 in bounds (asserted), each 128-bit half 16-byte aligned. AVX per the
+        // invariant.
+        unsafe {
+            for (k, row) in rows.iter().enumerate() {
+                _mm_stream_ps(p.add(8 * k), _mm256_castps256_ps128(*row));
+                _mm_stream_ps(p.add(8 * k + 4), _mm256_extractf128_ps::<1>(*row));
+            }
+        }
+    }
+    #[inline(always)]
     fn load_mat3(m: &[Matrix3<f32>]) -> [Self; 9] {
         assert!(m.len() >= 8);
         let p = m.as_ptr() as *const f32;
@@ -279,21 +348,15 @@ impl Lanes for F32x8 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 8);
-        let a = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        let b = transpose4(r[4].0, r[5].0, r[6].0, r[7].0);
-        let mut last = [0.0f32; 8];
+        // Low halves hold matrices 0–3 (f32 0..36), high halves matrices 4–7 (f32 36..72),
+        // so chunk h goes to 4h and 36 + 4h: in-lane shuffles only.
+        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
         let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: `last` holds 8 f32; matrix k spans f32 9k..9k+9 of the exclusive slice, k < 8
-        // (asserted), and the writes per matrix cover 9k..9k+4, 9k+4..9k+8 and 9k+8. AVX per
-        // the invariant.
+        // SAFETY: 8 repr(C) matrices are 72 contiguous f32 of the exclusive slice (asserted);
+        // the writes cover 4h..4h+4 and 36+4h..40+4h, h < 9. AVX per the invariant.
         unsafe {
-            _mm256_storeu_ps(last.as_mut_ptr(), r[8].0);
-            for k in 0..4 {
-                _mm256_storeu2_m128(p.add(9 * (k + 4)), p.add(9 * k), a[k]);
-                _mm256_storeu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4), b[k]);
-            }
-            for (k, &l) in last.iter().enumerate() {
-                *p.add(9 * k + 8) = l;
+            for (h, c) in chunks.iter().enumerate() {
+                _mm256_storeu2_m128(p.add(36 + 4 * h), p.add(4 * h), *c);
             }
         }
     }
@@ -309,6 +372,14 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
         F64x4(avx!(_mm256_fmadd_pd(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn mul_sub(self, b: Self, c: Self) -> Self {
+        F64x4(avx!(_mm256_fmsub_pd(self.0, b.0, c.0)))
+    }
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        F64x4(avx!(_mm256_fnmadd_pd(self.0, b.0, c.0)))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -353,6 +424,17 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn round(self) -> Self {
         F64x4(avx!(_mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0)))
+    }
+    #[inline(always)]
+    fn prefetch<E>(p: *const E) {
+        // SAFETY: a prefetch is only a hint: it never faults and has no architectural effect,
+        // whatever the address.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p as *const i8) }
+    }
+    #[inline(always)]
+    fn prefetch_write<E>(p: *const E) {
+        // SAFETY: as `prefetch` (a read prefetch without the PRFCHW target feature).
+        unsafe { _mm_prefetch::<_MM_HINT_ET0>(p as *const i8) }
     }
     #[inline(always)]
     fn load(s: &[f64]) -> Self {
@@ -430,17 +512,28 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 4);
-        let mut e = [[0.0f64; 9]; 4];
-        for (k, reg) in r.iter().enumerate() {
-            let mut lanes = [0.0f64; 4];
-            // SAFETY: `lanes` holds four f64; AVX per the invariant.
-            unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), reg.0) };
-            for j in 0..4 {
-                e[j][k] = lanes[j];
+        let r = r.map(|x| x.0);
+        // Low halves hold matrices 0–1 (f64 0..18), high halves matrices 2–3 (f64 18..36).
+        // Pair h (f64 2h, 2h+1) of the first two matrices is entries (c, c+1) of matrix 0 or 1
+        // (one unpack), or (8, 0) across the boundary: one in-lane shuffle per pair.
+        let pairs = avx!([
+            _mm256_unpacklo_pd(r[0], r[1]),
+            _mm256_unpacklo_pd(r[2], r[3]),
+            _mm256_unpacklo_pd(r[4], r[5]),
+            _mm256_unpacklo_pd(r[6], r[7]),
+            _mm256_shuffle_pd::<0b1010>(r[8], r[0]),
+            _mm256_unpackhi_pd(r[1], r[2]),
+            _mm256_unpackhi_pd(r[3], r[4]),
+            _mm256_unpackhi_pd(r[5], r[6]),
+            _mm256_unpackhi_pd(r[7], r[8]),
+        ]);
+        let p = out.as_mut_ptr() as *mut f64;
+        // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted);
+        // the writes cover 2h..2h+2 and 18+2h..20+2h, h < 9. AVX per the invariant.
+        unsafe {
+            for (h, x) in pairs.iter().enumerate() {
+                _mm256_storeu2_m128d(p.add(18 + 2 * h), p.add(2 * h), *x);
             }
-        }
-        for j in 0..4 {
-            out[j] = Matrix3::from_cols_flat(e[j]);
         }
     }
 }

@@ -21,6 +21,9 @@ pub(crate) trait PolyReal: Real {
     const COS: &'static [Self];
     /// asin x ≈ x + x·z·A(z), z = x², |x| ≤ 1/2; highest degree first.
     const ASIN: &'static [Self];
+    /// sin r ≈ r + r·z·S(z), z = r², on the wider |r| ≤ π/2 (no argument reduction needed
+    /// for slerp's angles); highest degree first.
+    const SIN_HALF_PI: &'static [Self];
     /// π/2 split into three parts for Cody–Waite argument reduction (first parts exact in products).
     const PIO2: [Self; 3];
     /// Beyond this |argument| the vector sine hands the group to the scalar path.
@@ -36,6 +39,18 @@ impl PolyReal for f32 {
         &[4.216_32e-2, 2.418_131_1e-2, 4.547_002_6e-2, 7.495_300_3e-2, 1.666_675_2e-1];
     const PIO2: [f32; 3] = [1.570_312_5, 4.837_513e-4, 7.549_79e-8];
     const SIN_LIMIT: f32 = 8192.0;
+    // Taylor series to r¹³: the first omitted term is below 7e-10 at π/2.
+    const SIN_HALF_PI: &'static [f32] = &to_f32(sin_taylor::<6>());
+}
+
+const fn to_f32<const N: usize>(a: [f64; N]) -> [f32; N] {
+    let mut out = [0.0f32; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = a[i] as f32;
+        i += 1;
+    }
+    out
 }
 
 /// Taylor coefficients (−1)^k / (2k+1)! of sin, k = N..1, highest degree first.
@@ -82,6 +97,7 @@ const fn asin_taylor<const N: usize>() -> [f64; N] {
 const SIN64: [f64; 8] = sin_taylor::<8>();
 const COS64: [f64; 8] = cos_taylor::<8>();
 const ASIN64: [f64; 26] = asin_taylor::<26>();
+const SIN64_HALF_PI: [f64; 11] = sin_taylor::<11>();
 
 impl PolyReal for f64 {
     // Taylor series: on |r| ≤ π/4 the first omitted terms are below 1e-19; the arc-sine series
@@ -91,6 +107,8 @@ impl PolyReal for f64 {
     const ASIN: &'static [f64] = &ASIN64;
     const PIO2: [f64; 3] = [1.570_796_326_734_125_6, 6.077_100_506_506_192e-11, 2.022_266_248_795_950_6e-21];
     const SIN_LIMIT: f64 = 1.0e6;
+    // Taylor series to r²³: the first omitted term is below 6e-21 at π/2.
+    const SIN_HALF_PI: &'static [f64] = &SIN64_HALF_PI;
 }
 
 /// A register of `N` lanes of `S`, with the arithmetic the kernels need.
@@ -104,6 +122,16 @@ pub(crate) trait Lanes:
     fn splat(x: Self::S) -> Self;
     /// self · b + c, fused where the backend has FMA.
     fn mul_add(self, b: Self, c: Self) -> Self;
+    /// self · b − c, fused where the backend has FMA.
+    #[inline(always)]
+    fn mul_sub(self, b: Self, c: Self) -> Self {
+        self * b - c
+    }
+    /// c − self · b, fused where the backend has FMA.
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        c - self * b
+    }
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     /// Lane masks are registers with all bits set (true) or clear (false).
@@ -141,15 +169,39 @@ pub(crate) trait Lanes:
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::store_quat(r, out)
     }
+    /// As `store_mat3` with streaming stores; `out` starts on a 16-byte boundary.
+    fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]) {
+        Self::store_mat3(r, out)
+    }
     /// Orders streaming stores before later stores (`sfence`).
     fn fence() {}
     /// Hints that the cache line at `p` will be read soon (never faults; any address is fine).
     #[inline(always)]
     fn prefetch<E>(_p: *const E) {}
+    /// Hints that the cache line at `p` will be written soon (never faults; any address).
+    #[inline(always)]
+    fn prefetch_write<E>(_p: *const E) {}
     /// `N` quaternions as x, y, z, w registers.
     fn load_quat(q: &[Quaternion<Self::S>]) -> [Self; 4];
     /// Stores x, y, z, w registers as `N` quaternions.
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]);
+    /// As `load_quat`, with the quaternions in a lane order of the backend's choosing (the
+    /// cheapest to transpose). Only for kernels whose lanes are independent and whose results
+    /// go back through `store_quat_any` / `stream_quat_any`, which undo the same order.
+    #[inline(always)]
+    fn load_quat_any(q: &[Quaternion<Self::S>]) -> [Self; 4] {
+        Self::load_quat(q)
+    }
+    /// Inverse of `load_quat_any`.
+    #[inline(always)]
+    fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::store_quat(r, out)
+    }
+    /// As `store_quat_any` with streaming stores; `out` starts on a 16-byte boundary.
+    #[inline(always)]
+    fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::stream_quat(r, out)
+    }
     /// `N` matrices as nine registers in memory order (column-major: m00, m10, m20, m01, …).
     fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
     /// Stores nine registers in memory order as `N` matrices.
@@ -221,30 +273,68 @@ fn asin_small<L: Lanes>(x: L) -> L {
     (x * z).mul_add(horner(z, L::S::ASIN), x)
 }
 
-/// acos of d ∈ [0, 1].
+/// sin of |r| ≤ π/2 (no reduction; slightly beyond, the error grows smoothly).
+#[inline(always)]
+fn sin_half_pi<L: Lanes>(r: L) -> L {
+    let z = r * r;
+    (r * z).mul_add(horner(z, L::S::SIN_HALF_PI), r)
+}
+
+/// acos of d ∈ [0, 1]: 2 asin √((1 − d)/2) above ½, π/2 − asin d below; the one polynomial
+/// is evaluated once, on the argument each lane needs.
 #[inline(always)]
 pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
     let half = L::splat(L::S::HALF);
     let big = half.lt(d);
     let s = ((L::splat(L::S::ONE) - d) * half).sqrt();
-    let a_big = asin_small(s) * L::splat(L::S::TWO);
-    let a_small = L::splat(L::S::FRAC_PI_2) - asin_small(d);
-    L::select(big, a_big, a_small)
+    let a = asin_small(L::select(big, s, d));
+    L::select(big, a * L::splat(L::S::TWO), L::splat(L::S::FRAC_PI_2) - a)
 }
 
 /// Outputs of at least this many bytes are written with streaming stores (they bypass the
 /// caches, so the output is not read first): far beyond the last-level cache of today's CPUs.
 pub(crate) const STREAM_MIN_BYTES: usize = 16 << 20;
 
-/// How far ahead (in elements) the streaming loops prefetch their inputs.
-const PREFETCH_ELEMS: usize = 64;
+/// How far ahead (in bytes) the streaming loops prefetch their inputs.
+const PREFETCH_BYTES: usize = 4096;
+
+/// How far ahead (in bytes) `to_mat3` and `mul_pairs` prefetch their output lines for writing
+/// when the output is cached: at 1,024 elements their inputs and outputs no longer fit in L1
+/// together, and the stores wait on lines coming from L2 (≈ 8% faster there with the hint).
+const PREFETCH_WRITE_BYTES: usize = 1152;
+
+/// Prefetches for writing the lines `PREFETCH_WRITE_BYTES` beyond this group of outputs.
+#[inline(always)]
+fn prefetch_write_ahead<L: Lanes, E>(group: &[E]) {
+    let bytes = core::mem::size_of_val(group);
+    let p = (group.as_ptr() as *const u8).wrapping_add(PREFETCH_WRITE_BYTES);
+    let mut off = 0;
+    while off < bytes {
+        L::prefetch_write(p.wrapping_add(off));
+        off += 64;
+    }
+}
+
+/// Prefetches the cache lines `PREFETCH_BYTES` beyond the start of this group of inputs,
+/// as many lines as the group spans (a hint: never faults, any address is fine).
+#[inline(always)]
+fn prefetch_ahead<L: Lanes, E>(group: &[E]) {
+    let bytes = core::mem::size_of_val(group);
+    let p = (group.as_ptr() as *const u8).wrapping_add(PREFETCH_BYTES);
+    let mut off = 0;
+    while off < bytes {
+        L::prefetch(p.wrapping_add(off));
+        off += 64;
+    }
+}
 
 /// For a large output: how many leading elements to write with the scalar path so that the
 /// rest starts on a 16-byte boundary (`None`: use ordinary stores).
 #[inline(always)]
 fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
     let size = core::mem::size_of::<E>();
-    if !L::has_stream() || out.len().saturating_mul(size) < STREAM_MIN_BYTES {
+    let large = out.len().saturating_mul(size) >= STREAM_MIN_BYTES || super::piece_of_large_output();
+    if !L::has_stream() || !large {
         return None;
     }
     let addr = out.as_ptr() as usize;
@@ -301,7 +391,7 @@ pub(crate) fn rotate_into<L: Lanes>(q: Quaternion<L::S>, v: &[Vector3<L::S>], ou
         let mut co = out.chunks_exact_mut(L::N);
         for (i, o) in (&mut ci).zip(&mut co) {
             if STREAM {
-                L::prefetch(i.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                prefetch_ahead::<L, _>(i);
             }
             let r = rotate_lanes(qs, L::load_vec3(i));
             if STREAM {
@@ -349,8 +439,8 @@ pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>],
         let mut co = out.chunks_exact_mut(L::N);
         for ((a, b), o) in (&mut cq).zip(&mut cv).zip(&mut co) {
             if STREAM {
-                L::prefetch(a.as_ptr().wrapping_add(PREFETCH_ELEMS));
-                L::prefetch(b.as_ptr().wrapping_add(PREFETCH_ELEMS));
+                prefetch_ahead::<L, _>(a);
+                prefetch_ahead::<L, _>(b);
             }
             let r = rotate_lanes(L::load_quat(a), L::load_vec3(b));
             if STREAM {
@@ -382,13 +472,32 @@ pub(crate) fn mul_pairs<L: Lanes>(
     b: &[Quaternion<L::S>],
     out: &mut [Quaternion<L::S>],
 ) {
-    let mut ca = a.chunks_exact(L::N);
-    let mut cb = b.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-        L::store_quat(mul_lanes(L::load_quat(x), L::load_quat(y)), o);
+    #[inline(always)]
+    fn body<L: Lanes, const STREAM: bool>(
+        a: &[Quaternion<L::S>],
+        b: &[Quaternion<L::S>],
+        out: &mut [Quaternion<L::S>],
+    ) {
+        let mut ca = a.chunks_exact(L::N);
+        let mut cb = b.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+            if STREAM {
+                prefetch_ahead::<L, _>(x);
+                prefetch_ahead::<L, _>(y);
+            } else {
+                prefetch_write_ahead::<L, _>(o);
+            }
+            let r = mul_lanes(L::load_quat_any(x), L::load_quat_any(y));
+            if STREAM {
+                L::stream_quat_any(r, o)
+            } else {
+                L::store_quat_any(r, o)
+            }
+        }
+        scalar::mul_pairs(ca.remainder(), cb.remainder(), co.into_remainder());
     }
-    scalar::mul_pairs(ca.remainder(), cb.remainder(), co.into_remainder());
+    with_stream!(L, body, (a, b), out, scalar::mul_pairs)
 }
 
 #[inline(always)]
@@ -408,14 +517,25 @@ fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     let d = d.xor(flip);
     let linear = (one - L::splat(L::S::EPSILON)).lt(d);
     let theta = acos_unit(d);
-    let (s, _) = sin(theta);
-    let (sa, big_a) = sin((one - t) * theta);
-    let (sb, big_b) = sin(t * theta);
-    if L::any(big_a.or(big_b)) {
-        return None;
-    }
-    let wa = L::select(linear, one - t, sa / s);
-    let wb = L::select(linear, t, sb / s);
+    // sin θ from d, as the scalar path: (1 − d) is exact for d ≥ ½.
+    let inv_s = one / ((one - d) * (one + d)).sqrt();
+    let (ta, tb) = ((one - t) * theta, t * theta);
+    let (sa, sb) = if L::any(t.lt(zero).or(one.lt(t))) {
+        // Extrapolation: angles beyond [0, π/2] need the reduced sine.
+        let (sa, big_a) = sin(ta);
+        let (sb, big_b) = sin(tb);
+        if L::any(big_a.or(big_b)) {
+            return None;
+        }
+        (sa, sb)
+    } else {
+        // t ∈ [0, 1] and θ ∈ [0, π/2]: both angles are in [0, π/2].
+        (sin_half_pi(ta), sin_half_pi(tb))
+    };
+    // The ends exactly, as the scalar path returns them.
+    let (t0, t1) = (t.eq(zero), t.eq(one));
+    let wa = L::select(t0, one, L::select(t1, zero, L::select(linear, one - t, sa * inv_s)));
+    let wb = L::select(t0, zero, L::select(t1, one, L::select(linear, t, sb * inv_s)));
     Some([
         a[0].mul_add(wa, b[0] * wb),
         a[1].mul_add(wa, b[1] * wb),
@@ -503,9 +623,14 @@ macro_rules! pairs_kernel {
                 let mut cb = b.chunks_exact(L::N);
                 let mut co = out.chunks_exact_mut(L::N);
                 for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-                    match $lanes(L::load_quat(x), L::load_quat(y), tv) {
-                        Some(r) if STREAM => L::stream_quat(r, o),
-                        Some(r) => L::store_quat(r, o),
+                    if STREAM {
+                        prefetch_ahead::<L, _>(x);
+                        prefetch_ahead::<L, _>(y);
+                    }
+                    // One t for all lanes, so any lane order of the quaternions will do.
+                    match $lanes(L::load_quat_any(x), L::load_quat_any(y), tv) {
+                        Some(r) if STREAM => L::stream_quat_any(r, o),
+                        Some(r) => L::store_quat_any(r, o),
                         None => scalar::$scalar(x, y, t, o),
                     }
                 }
@@ -564,31 +689,56 @@ pairs_kernel!(
 
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
-    let one = L::splat(L::S::ONE);
-    let mut cq = q.chunks_exact(L::N);
-    let mut co = out.chunks_exact_mut(L::N);
-    for (i, o) in (&mut cq).zip(&mut co) {
-        let [x, y, z, w] = L::load_quat(i);
-        let (x2, y2, z2) = (x + x, y + y, z + z);
-        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
-        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-        L::store_mat3(
-            [
-                one - (yy + zz),
-                xy + wz,
-                xz - wy,
-                xy - wz,
-                one - (xx + zz),
-                yz + wx,
-                xz + wy,
-                yz - wx,
-                one - (xx + yy),
-            ],
-            o,
-        );
+    #[inline(always)]
+    fn body<L: Lanes, const STREAM: bool>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
+        // Matrices are 36 (f32) or 72 (f64) bytes: with the output on a 16-byte boundary the
+        // 16-byte stores never straddle a cache line, which is measurably faster (≈ 10% in
+        // cache). So a scalar head of up to 3 elements first (streaming outputs are aligned
+        // already).
+        let addr = out.as_ptr() as usize;
+        let size = core::mem::size_of::<Matrix3<L::S>>();
+        let h = if STREAM { 0 } else { (0..4).find(|k| (addr + k * size) % 16 == 0).unwrap_or(0) };
+        let (head, out) = out.split_at_mut(h.min(out.len()));
+        let (qh, q) = q.split_at(h.min(q.len()));
+        scalar::to_mat3(qh, head);
+        let one = L::splat(L::S::ONE);
+        let mut cq = q.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for (i, o) in (&mut cq).zip(&mut co) {
+            if STREAM {
+                prefetch_ahead::<L, _>(i);
+            } else {
+                prefetch_write_ahead::<L, _>(o);
+                let ahead = (i.as_ptr() as *const u8).wrapping_add(PREFETCH_WRITE_BYTES / 2);
+                L::prefetch(ahead);
+                L::prefetch(ahead.wrapping_add(64));
+            }
+            let [x, y, z, w] = L::load_quat(i);
+            // `Quaternion::to_mat3`'s formulas with the products fused into the sums (19
+            // operations instead of 24; a few ulp from the scalar path).
+            let (x2, y2, z2) = (x + x, y + y, z + z);
+            let (one_yy, one_zz) = (one - y * y2, one - z * z2);
+            let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+            let m = [
+                y.neg_mul_add(y2, one_zz),
+                x.mul_add(y2, wz),
+                x.mul_sub(z2, wy),
+                x.mul_sub(y2, wz),
+                x.neg_mul_add(x2, one_zz),
+                y.mul_add(z2, wx),
+                x.mul_add(z2, wy),
+                y.mul_sub(z2, wx),
+                x.neg_mul_add(x2, one_yy),
+            ];
+            if STREAM {
+                L::stream_mat3(m, o)
+            } else {
+                L::store_mat3(m, o)
+            }
+        }
+        scalar::to_mat3(cq.remainder(), co.into_remainder());
     }
-    scalar::to_mat3(cq.remainder(), co.into_remainder());
+    with_stream!(L, body, (q), out, scalar::to_mat3)
 }
 
 #[inline(always)]

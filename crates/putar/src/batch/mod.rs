@@ -8,7 +8,10 @@
 //! SSE2 otherwise; elsewhere the scalar path, which is also the reference every SIMD path is
 //! tested against. [`Batch::new`] picks a backend explicitly; the free functions use
 //! [`Batch::best`]. With the `rayon` feature, slices of 65,536 elements or more are split
-//! across threads.
+//! across threads. Outputs of 16 MB or more of the f32 SIMD paths of `rotate_vectors_into`,
+//! `rotate_each`, `mul_pairs`, the pair interpolations with one `t`, and `quats_to_mat3` are
+//! written with streaming (cache-bypassing) stores, also when the `rayon` split cuts them
+//! into smaller pieces.
 //!
 //! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
 //! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
@@ -298,6 +301,48 @@ pub const PARALLEL_MIN_LEN: usize = 1 << 16;
 #[cfg(feature = "rayon")]
 const PARALLEL_CHUNK: usize = 1 << 14;
 
+#[cfg(feature = "rayon")]
+std::thread_local! {
+    /// Set while a thread runs one piece of a split call whose whole output is large enough
+    /// for streaming stores: the pieces are far smaller than the threshold, but whether the
+    /// output fits in cache is a property of the whole call.
+    static PIECE_OF_LARGE_OUTPUT: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+}
+
+/// True inside a piece of a split call whose whole output takes streaming stores.
+#[inline(always)]
+pub(crate) fn piece_of_large_output() -> bool {
+    #[cfg(feature = "rayon")]
+    {
+        PIECE_OF_LARGE_OUTPUT.with(|c| c.get())
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        false
+    }
+}
+
+/// Marks the current thread as running a piece of a large split call until dropped.
+#[cfg(feature = "rayon")]
+struct LargeOutputPiece;
+
+#[cfg(feature = "rayon")]
+impl LargeOutputPiece {
+    fn enter(large: bool) -> Option<Self> {
+        large.then(|| {
+            PIECE_OF_LARGE_OUTPUT.with(|c| c.set(true));
+            LargeOutputPiece
+        })
+    }
+}
+
+#[cfg(feature = "rayon")]
+impl Drop for LargeOutputPiece {
+    fn drop(&mut self) {
+        PIECE_OF_LARGE_OUTPUT.with(|c| c.set(false));
+    }
+}
+
 fn check_len(what: &'static str, expected: usize, found: usize) -> Result<(), Error> {
     if expected == found {
         Ok(())
@@ -315,7 +360,9 @@ macro_rules! split_run {
         {
             if out.len() >= PARALLEL_MIN_LEN {
                 use rayon::prelude::*;
+                let large = core::mem::size_of_val(&*out) >= lanes::STREAM_MIN_BYTES;
                 out.par_chunks_mut(PARALLEL_CHUNK).enumerate().for_each(|(i, o)| {
+                    let _piece = LargeOutputPiece::enter(large);
                     let lo = i * PARALLEL_CHUNK;
                     #[allow(unused_variables)]
                     let hi = lo + o.len();
@@ -1010,6 +1057,39 @@ mod tests {
     use alloc::vec;
     use alloc::vec::Vec;
 
+    /// The streaming flag of a split call is set only while its pieces run: afterwards no
+    /// thread of the pool (nor the caller) still has it, so later small calls keep ordinary
+    /// stores; during a large call every piece sees it, during a small split call none does.
+    #[cfg(feature = "rayon")]
+    #[test]
+    fn large_output_flag_is_scoped_to_the_split_call() {
+        use core::sync::atomic::{AtomicUsize, Ordering};
+        let flags = |large: bool| {
+            let (seen, pieces) = (AtomicUsize::new(0), AtomicUsize::new(0));
+            let n = if large {
+                lanes::STREAM_MIN_BYTES / core::mem::size_of::<Vec3>() + 5
+            } else {
+                PARALLEL_MIN_LEN + 5
+            };
+            let v = vec![Vec3::X; n];
+            let mut out = vec![Vec3::ZERO; n];
+            let f = |_: &[Vec3], _: &mut [Vec3]| {
+                pieces.fetch_add(1, Ordering::Relaxed);
+                if piece_of_large_output() {
+                    seen.fetch_add(1, Ordering::Relaxed);
+                }
+            };
+            split_run!(f, [&v[..]], &mut out[..]);
+            (seen.into_inner(), pieces.into_inner())
+        };
+        let (seen, pieces) = flags(true);
+        assert!(pieces > 1);
+        assert_eq!(seen, pieces);
+        assert_eq!(flags(false).0, 0);
+        assert!(!piece_of_large_output());
+        assert!(rayon::broadcast(|_| piece_of_large_output()).iter().all(|f| !f));
+    }
+
     /// Outputs over 16 MB take the streaming-store path (after a scalar head that aligns the
     /// output). The kernel tables are called directly, so the `rayon` split (which would cut the
     /// output into small pieces) does not hide the path. Starts 1 and 2 elements into the
@@ -1055,6 +1135,16 @@ mod tests {
                 assert!(close_q(&wq, &gq[off..], 2e-6), "{} nlerp_pairs off={off}", b.name());
                 // The element before the start is untouched.
                 assert_eq!(gq[off - 1], Quat::ZERO);
+                let mut wm = vec![crate::Mat3::ZERO; n];
+                let mut gm = vec![crate::Mat3::ZERO; n + off];
+                (reference.to_mat3)(qs, &mut wm);
+                (k.to_mat3)(qs, &mut gm[off..]);
+                assert!(
+                    wm.iter().zip(&gm[off..]).all(|(x, y)| x.abs_diff_eq(*y, 2e-6)),
+                    "{} to_mat3 off={off}",
+                    b.name()
+                );
+                assert_eq!(gm[off - 1], crate::Mat3::ZERO);
             }
         }
     }
