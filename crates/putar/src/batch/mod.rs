@@ -13,6 +13,13 @@
 //! written with streaming (cache-bypassing) stores, also when the `rayon` split cuts them
 //! into smaller pieces.
 //!
+//! Kernels: rotate vectors by one quaternion ([`rotate_vectors`], [`rotate_vectors_into`]) or
+//! each by its own ([`rotate_each`]); products of pairs ([`mul_pairs`]); slerp, nlerp and fast
+//! slerp of pairs at one `t` or per-element `t`; one key pair sampled at many parameters
+//! ([`slerp_pair_at`]); quaternions to matrices and back ([`quats_to_mat3`],
+//! [`mat3_to_quats`]); Euler angles to quaternions and back for any [`EulerSeq`]
+//! ([`euler_to_quats`], [`quats_to_euler`], with a vector atan2 and the scalar gimbal rule).
+//!
 //! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
 //! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
 //! slerp uses polynomial sine / arc-cosine and agrees within 2e-6 (f32) and 1e-14 (f64)
@@ -33,9 +40,14 @@
 
 use crate::{Error, EulerSeq, Matrix3, Quaternion, Real, Vector3};
 
+// The lane-generic kernels are instantiated only by the x86-64 backends; elsewhere the scalar
+// path runs and they are compiled but unused.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code, unused_imports, unused_macros))]
 mod euler;
 mod flat;
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code, unused_imports, unused_macros))]
 mod lanes;
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code, unused_imports, unused_macros))]
 mod sample;
 mod scalar;
 
@@ -152,6 +164,7 @@ use private::Kernels;
 
 /// Builds the kernel tables `F32` and `F64` of a SIMD backend module from the generic kernels
 /// in `lanes.rs`, instantiated inside `#[target_feature]` functions.
+#[cfg(target_arch = "x86_64")]
 macro_rules! entry_points {
     ($l32:ty, $l64:ty, $feat:literal) => {
         $crate::batch::entry_points!(@table F32, f32, $l32, $feat);
@@ -210,6 +223,7 @@ macro_rules! entry_points {
         }
     };
 }
+#[cfg(target_arch = "x86_64")]
 pub(crate) use entry_points;
 
 macro_rules! scalar_table {
