@@ -20,7 +20,7 @@
 //! convention and NaN handling.
 #![allow(unsafe_code)]
 
-use super::lanes::{sin_cos, Lanes, PolyReal};
+use super::lanes::{horner, sin_cos, Lanes, PolyReal};
 use super::{scalar, Backend};
 use crate::{Axis, EulerSeq, Quaternion, Real, Vector3};
 
@@ -85,15 +85,6 @@ impl AtanReal for f32 {
     const PI_: [f32; 2] = [core::f32::consts::PI, -8.742278000372485e-08];
     const VEC_MIN: f32 = 1e-6;
     const VEC_MAX: f32 = 1e6;
-}
-
-#[inline(always)]
-fn horner<L: Lanes>(z: L, c: &[L::S]) -> L {
-    let mut acc = L::splat(c[0]);
-    for &k in &c[1..] {
-        acc = acc.mul_add(z, L::splat(k));
-    }
-    acc
 }
 
 /// P(z), coefficients highest degree first. For the two lengths used (11 for f64, 5 for f32)

@@ -208,8 +208,9 @@ pub(crate) trait Lanes:
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]);
 }
 
+/// P(z) by Horner's rule, coefficients highest degree first.
 #[inline(always)]
-fn horner<L: Lanes>(z: L, c: &[L::S]) -> L {
+pub(crate) fn horner<L: Lanes>(z: L, c: &[L::S]) -> L {
     let mut acc = L::splat(c[0]);
     for &k in &c[1..] {
         acc = acc.mul_add(z, L::splat(k));
