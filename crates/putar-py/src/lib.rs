@@ -1025,33 +1025,12 @@ fn engine_euler_to_quats<'py>(
     angles: Arr<'py>,
     order: Option<&str>,
 ) -> PyResult<Out<'py>> {
-    use putar::convention::{blender, godot, threejs, unity, unreal};
     let a = data(&angles, 3, "angles")?;
+    let engine = putar::convention::EngineEuler::parse(engine, order).map_err(val_err)?;
     let out = new_out(py, &with_tail(&lead_shape(&angles), &[4]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
-    let f: Box<dyn Fn(DVec3) -> DQuat + Sync> = match engine {
-        "unity" => Box::new(|e: DVec3| unity::euler(e.x, e.y, e.z)),
-        "unreal" => Box::new(unreal::make_from_euler),
-        "godot" => {
-            let ord = order.map_or(Ok(godot::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
-            Box::new(move |e| godot::from_euler(e, ord))
-        }
-        "blender" => {
-            let ord = order.map_or(Ok(blender::DEFAULT_MODE), |o| o.parse().map_err(val_err))?;
-            Box::new(move |e| blender::from_euler(e, ord))
-        }
-        "threejs" => {
-            let ord = order.map_or(Ok(threejs::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
-            Box::new(move |e| threejs::set_from_euler(e, ord))
-        }
-        other => {
-            return Err(PyValueError::new_err(format!(
-                "unknown engine {other:?}; expected one of 'unity', 'unreal', 'godot', 'blender', 'threejs'"
-            )))
-        }
-    };
-    py.allow_threads(|| for_each_out::<4, _>(o, |i, o| put_quat(o, f(vec_at(a, i)))));
+    py.allow_threads(|| for_each_out::<4, _>(o, |i, o| put_quat(o, engine.from_euler(vec_at(a, i)))));
     drop(w);
     Ok(out)
 }
@@ -1065,33 +1044,12 @@ fn quats_to_engine_euler<'py>(
     quat: Arr<'py>,
     order: Option<&str>,
 ) -> PyResult<Out<'py>> {
-    use putar::convention::{blender, godot, threejs, unity, unreal};
     let q = data(&quat, 4, "quat")?;
+    let engine = putar::convention::EngineEuler::parse(engine, order).map_err(val_err)?;
     let out = new_out(py, &with_tail(&lead_shape(&quat), &[3]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
-    let f: Box<dyn Fn(DQuat) -> DVec3 + Sync> = match engine {
-        "unity" => Box::new(unity::euler_angles),
-        "unreal" => Box::new(unreal::euler),
-        "godot" => {
-            let ord = order.map_or(Ok(godot::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
-            Box::new(move |q| godot::to_euler(q, ord))
-        }
-        "blender" => {
-            let ord = order.map_or(Ok(blender::DEFAULT_MODE), |o| o.parse().map_err(val_err))?;
-            Box::new(move |q| blender::to_euler(q, ord))
-        }
-        "threejs" => {
-            let ord = order.map_or(Ok(threejs::DEFAULT_ORDER), |o| o.parse().map_err(val_err))?;
-            Box::new(move |q| threejs::euler_from_quaternion(q, ord))
-        }
-        other => {
-            return Err(PyValueError::new_err(format!(
-                "unknown engine {other:?}; expected one of 'unity', 'unreal', 'godot', 'blender', 'threejs'"
-            )))
-        }
-    };
-    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, f(quat_at(q, i)))));
+    py.allow_threads(|| for_each_out::<3, _>(o, |i, o| put_vec(o, engine.to_euler(quat_at(q, i)))));
     drop(w);
     Ok(out)
 }

@@ -1250,6 +1250,99 @@ pub mod threejs {
     }
 }
 
+/// An engine's Euler-angle convention chosen at run time (by name, as a command line or a
+/// scripting layer gets it): one place that maps the name and optional order onto the presets
+/// [`unity`], [`unreal`], [`godot`], [`blender`] and [`threejs`]. Units are the engines': Unity
+/// (x, y, z) and Unreal (roll, pitch, yaw) in degrees, the others radians per axis (x, y, z).
+///
+/// ```
+/// use putar::{convention::{godot, EngineEuler}, DVec3};
+/// let e = EngineEuler::parse("godot", None).unwrap();
+/// let v = DVec3::new(0.1, 0.2, 0.3);
+/// assert_eq!(e.from_euler(v), godot::from_euler(v, godot::DEFAULT_ORDER));
+/// assert!(e.to_euler(e.from_euler(v)).abs_diff_eq(v, 1e-15));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EngineEuler {
+    /// [`unity::euler`] / [`unity::euler_angles`] (degrees).
+    Unity,
+    /// [`unreal::make_from_euler`] / [`unreal::euler`] (roll, pitch, yaw in degrees).
+    Unreal,
+    /// [`godot::from_euler`] / [`godot::to_euler`] in the given order.
+    Godot(EulerOrder),
+    /// [`blender::from_euler`] / [`blender::to_euler`] in the given rotation mode.
+    Blender(EulerOrder),
+    /// [`threejs::set_from_euler`] / [`threejs::euler_from_quaternion`] in the given order.
+    ThreeJs(EulerOrder),
+}
+
+impl EngineEuler {
+    /// The engine names [`EngineEuler::parse`] accepts.
+    pub const NAMES: [&'static str; 5] = ["unity", "unreal", "godot", "blender", "threejs"];
+
+    /// From an engine name (one of [`EngineEuler::NAMES`]) and an optional order (`"XYZ"` …,
+    /// for Godot, Blender and three.js; the engine's default when `None`, ignored for Unity and
+    /// Unreal, whose order is fixed). [`Error::Parse`] names an unknown engine or order.
+    ///
+    /// ```
+    /// use putar::convention::{EngineEuler, EulerOrder};
+    /// assert_eq!(EngineEuler::parse("threejs", Some("ZYX")), Ok(EngineEuler::ThreeJs(EulerOrder::ZYX)));
+    /// let err = EngineEuler::parse("cryengine", None).unwrap_err();
+    /// assert!(err.to_string().contains("\"cryengine\" is not one of unity, unreal"));
+    /// assert!(EngineEuler::parse("godot", Some("XYX")).is_err());
+    /// ```
+    pub fn parse(engine: &str, order: Option<&str>) -> Result<Self, Error> {
+        let order_or = |default: EulerOrder| order.map_or(Ok(default), str::parse);
+        Ok(match engine {
+            "unity" => EngineEuler::Unity,
+            "unreal" => EngineEuler::Unreal,
+            "godot" => EngineEuler::Godot(order_or(godot::DEFAULT_ORDER)?),
+            "blender" => EngineEuler::Blender(order_or(blender::DEFAULT_MODE)?),
+            "threejs" => EngineEuler::ThreeJs(order_or(threejs::DEFAULT_ORDER)?),
+            other => {
+                return Err(Error::Parse {
+                    what: "engine",
+                    reason: format!("\"{other}\" is not one of {}", Self::NAMES.join(", ")),
+                })
+            }
+        })
+    }
+
+    /// The rotation of the engine's Euler angles.
+    ///
+    /// ```
+    /// use putar::{convention::{unity, EngineEuler}, DVec3};
+    /// let q = EngineEuler::Unity.from_euler(DVec3::new(30.0, 45.0, 60.0));
+    /// assert_eq!(q, unity::euler(30.0, 45.0, 60.0));
+    /// ```
+    pub fn from_euler<T: Real>(self, angles: Vector3<T>) -> Quaternion<T> {
+        match self {
+            EngineEuler::Unity => unity::euler(angles.x, angles.y, angles.z),
+            EngineEuler::Unreal => unreal::make_from_euler(angles),
+            EngineEuler::Godot(order) => godot::from_euler(angles, order),
+            EngineEuler::Blender(mode) => blender::from_euler(angles, mode),
+            EngineEuler::ThreeJs(order) => threejs::set_from_euler(angles, order),
+        }
+    }
+
+    /// The engine's Euler angles of a rotation (the inverse of [`EngineEuler::from_euler`]).
+    ///
+    /// ```
+    /// use putar::{convention::{unreal, EngineEuler}, DQuat};
+    /// let q = DQuat::from_rotation_z(0.5);
+    /// assert_eq!(EngineEuler::Unreal.to_euler(q), unreal::euler(q));
+    /// ```
+    pub fn to_euler<T: Real>(self, q: Quaternion<T>) -> Vector3<T> {
+        match self {
+            EngineEuler::Unity => unity::euler_angles(q),
+            EngineEuler::Unreal => unreal::euler(q),
+            EngineEuler::Godot(order) => godot::to_euler(q, order),
+            EngineEuler::Blender(mode) => blender::to_euler(q, mode),
+            EngineEuler::ThreeJs(order) => threejs::euler_from_quaternion(q, order),
+        }
+    }
+}
+
 /// Source engine `QAngle` (degrees). Source's frame is [`Frame::SOURCE`]: +X forward, +Y left,
 /// +Z up, right-handed.
 pub mod source {
