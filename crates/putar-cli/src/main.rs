@@ -2,7 +2,9 @@
 //! and representations. All rotation math is in the `putar` crate; this is parsing and printing.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use putar::convention::{blender, godot, source::QAngle, threejs, unity, unreal::Rotator, EulerOrder};
+use putar::convention::{
+    blender, godot, source::QAngle, threejs, unity, unreal::Rotator, EngineEuler, EulerOrder,
+};
 use putar::{DMat3, DQuat, DVec3, EulerSeq, Frame};
 use std::fmt::Write as _;
 use std::io::{BufRead, Write};
@@ -228,9 +230,6 @@ impl Ctx {
             "radians"
         }
     }
-    fn order_or(&self, default: EulerOrder) -> EulerOrder {
-        self.order.unwrap_or(default)
-    }
 }
 
 /// A parsed rotation and the engine frame its input form implies (if any).
@@ -284,24 +283,15 @@ fn read_rotation(
             let v = v3("pitch,yaw,roll degrees")?;
             (QAngle::new(v.x, v.y, v.z).to_quat(), Some(Frame::SOURCE))
         }
-        Form::GodotEuler => {
-            let v = v3("x,y,z")?;
-            let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
-            (godot::from_euler(v, ctx.order_or(godot::DEFAULT_ORDER)), Some(Frame::GODOT))
-        }
-        Form::BlenderEuler => {
+        Form::GodotEuler | Form::BlenderEuler | Form::ThreejsEuler => {
             let order = match mode {
-                Some(m) => parse_order(arg, m)?,
-                None => ctx.order_or(blender::DEFAULT_MODE),
+                Some(m) if form == Form::BlenderEuler => Some(parse_order(arg, m)?),
+                _ => ctx.order,
             };
+            let (engine, _) = per_axis_engine(form, order).expect("a per-axis engine form");
             let v = v3("x,y,z")?;
             let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
-            (blender::from_euler(v, order), Some(Frame::BLENDER))
-        }
-        Form::ThreejsEuler => {
-            let v = v3("x,y,z")?;
-            let v = DVec3::new(ctx.angle_in(v.x), ctx.angle_in(v.y), ctx.angle_in(v.z));
-            (threejs::set_from_euler(v, ctx.order_or(threejs::DEFAULT_ORDER)), Some(Frame::THREEJS))
+            (engine.from_euler(v), engine_of(form))
         }
         Form::AxisAngle => {
             let n = parse_numbers(arg, text, 4, "x,y,z,angle")?;
@@ -379,6 +369,19 @@ fn engine_of(form: Form) -> Option<Frame> {
     }
 }
 
+/// The core's run-time engine Euler convention for the per-axis (x, y, z) engine forms, and the
+/// order it uses (`order`, or the engine's default); `None` for every other form.
+fn per_axis_engine(form: Form, order: Option<EulerOrder>) -> Option<(EngineEuler, EulerOrder)> {
+    let (make, default): (fn(EulerOrder) -> EngineEuler, EulerOrder) = match form {
+        Form::GodotEuler => (EngineEuler::Godot, godot::DEFAULT_ORDER),
+        Form::BlenderEuler => (EngineEuler::Blender, blender::DEFAULT_MODE),
+        Form::ThreejsEuler => (EngineEuler::ThreeJs, threejs::DEFAULT_ORDER),
+        _ => return None,
+    };
+    let order = order.unwrap_or(default);
+    Some((make(order), order))
+}
+
 fn flag_name(form: Form) -> &'static str {
     match form {
         Form::Quat => "quat",
@@ -452,17 +455,13 @@ fn render(form: Form, q: DQuat, ctx: &Ctx) -> Out {
             )
         }
         Form::GodotEuler | Form::BlenderEuler | Form::ThreejsEuler => {
-            let (key, name, default) = match form {
-                Form::GodotEuler => ("godot_euler", "godot", godot::DEFAULT_ORDER),
-                Form::BlenderEuler => ("blender_euler", "blender", blender::DEFAULT_MODE),
-                _ => ("threejs_euler", "three.js", threejs::DEFAULT_ORDER),
+            let (engine, order) = per_axis_engine(form, ctx.order).expect("a per-axis engine form");
+            let (key, name) = match form {
+                Form::GodotEuler => ("godot_euler", "godot"),
+                Form::BlenderEuler => ("blender_euler", "blender"),
+                _ => ("threejs_euler", "three.js"),
             };
-            let order = ctx.order_or(default);
-            let v = match form {
-                Form::GodotEuler => godot::to_euler(q, order),
-                Form::BlenderEuler => blender::to_euler(q, order),
-                _ => threejs::euler_from_quaternion(q, order),
-            };
+            let v = engine.to_euler(q);
             let mut o = mk(
                 key,
                 format!("{name} euler {order} (x, y, z {unit})"),
