@@ -49,6 +49,11 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp(self, end: Self, t: T) -> Self {
+        if t > T::ZERO && t < T::ONE {
+            // Interpolation proper (predicted: t is almost always strictly inside): the
+            // polynomial kernel. The ends, extrapolation and NaN t take the general path.
+            return slerp_short(self, end, t);
+        }
         let d = self.dot(end);
         let (end, d) = if d < T::ZERO { (-end, -d) } else { (end, d) };
         self.slerp_unflipped(end, d, t)
@@ -100,6 +105,119 @@ impl<T: Real> Quaternion<T> {
         let wb = (t * theta).sin() * inv_s;
         self * wa + end * wb
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exact slerp for t in (0, 1): polynomials instead of acos and two sines.
+// ---------------------------------------------------------------------------------------------
+
+/// p(x) = c₀ + c₁x + … by Estrin's scheme (pairs combined with x, then x², x⁴, …): the
+/// dependency chain is log₂ N multiply-adds long instead of N. Fully unrolled for a fixed N.
+#[inline(always)]
+fn estrin<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
+    let mut v = *c;
+    let (mut n, mut p) = (N, x);
+    while n > 1 {
+        let half = n / 2;
+        for i in 0..half {
+            v[i] = v[2 * i] + p * v[2 * i + 1];
+        }
+        if n % 2 == 1 {
+            v[half] = v[n - 1];
+        }
+        n = half + n % 2;
+        p = p * p;
+    }
+    v[0]
+}
+
+/// θ/sin θ = 1 + z·P(z) with z = (1 − cos θ)/2 = sin²(θ/2) ∈ [0, ½] (θ ∈ [0, π/2]): a
+/// function analytic there (its nearest singularity is z = 1, θ = π), so a polynomial converges
+/// geometrically. P is a Chebyshev fit of (θ/sin θ − 1)/z on [0, ½] computed with 60-digit
+/// arithmetic (mpmath); relative error of 1 + zP with these f64 coefficients: 6.1e-9 for the
+/// f32 set (degree 10), 3.2e-17 for the f64 set (degree 21).
+const K_F32: [f64; 10] = [
+    0.6666666567427804,
+    0.5333372932727949,
+    0.45688470323955716,
+    0.412806052201031,
+    0.2884733566947959,
+    0.9136093885236507,
+    -2.0862712587837464,
+    6.295513868358021,
+    -8.062503346079227,
+    5.511147739957199,
+];
+const K_F64: [f64; 21] = [
+    0.6666666666666667,
+    0.5333333333332864,
+    0.45714285715659597,
+    0.4063492047563086,
+    0.3694084669797175,
+    0.3409886917655436,
+    0.31835035264092015,
+    0.2979467776340002,
+    0.3041717465184401,
+    0.07384425454861401,
+    1.7059859198504694,
+    -8.015738877077943,
+    37.03818105024594,
+    -127.7987182977923,
+    346.9766119514734,
+    -723.5957606018904,
+    1143.1922306113481,
+    -1322.3100058405523,
+    1060.6704907215349,
+    -528.6951190894584,
+    124.90557712021847,
+];
+
+/// sin φ/φ = 1 + w·Q(w) with w = φ² ∈ [0, π²/4] (φ ∈ [0, π/2]); Q a Chebyshev fit as for K.
+/// Relative error of 1 + wQ: 1.1e-10 (f32 set, degree 5), 3.6e-17 (f64 set, degree 8).
+const S_F32: [f64; 5] = [
+    -0.16666666663881236,
+    0.008333332768753579,
+    -0.000198410865614788,
+    2.75364635625748e-06,
+    -2.4080190432969638e-08,
+];
+const S_F64: [f64; 8] = [
+    -0.16666666666666666,
+    0.008333333333333316,
+    -0.00019841269841254974,
+    2.7557319219163234e-06,
+    -2.5052107616996182e-08,
+    1.6058977312464087e-10,
+    -7.643970296798572e-13,
+    2.7314447669863995e-15,
+];
+
+/// Slerp for t ∈ (0, 1), shortest path, evaluated in f64 for either precision (so f32 results
+/// are rounded once, at the end). With x = |a·b| = cos θ, θ ∈ [0, π/2]:
+/// w_b = sin(tθ)/sin θ = t · (θ/sin θ) · sinc(tθ) and w_a likewise with 1 − t, where
+/// θ/sin θ = K(z), z = (1 − x)/2, and θ² = K² sin²θ = 4z(1 − z)K² (sin²θ = 1 − x² exactly),
+/// so there is no acos, no sine, no square root and no division: three polynomials, the two
+/// sincs independent. Nothing is singular at θ → 0 (K → 1, the weights → 1 − t, t). The
+/// shortest-path flip is the sign of w_b (no branch on the coin flip a·b < 0). 1 − x is exact
+/// for x ≥ ½ (Sterbenz), so z carries no cancellation error where θ is small.
+#[inline(always)]
+fn slerp_short<T: Real>(a: Quaternion<T>, b: Quaternion<T>, t: T) -> Quaternion<T> {
+    let f32_set = T::EPSILON.to_f64() > 1e-10;
+    let (a, b) = (a.cast::<f64>(), b.cast::<f64>());
+    // For f32 inputs the products are exact in f64 and the sum nearly so.
+    let d = dot_pairs(a, b);
+    let x = d.abs();
+    let z = (1.0 - x) * 0.5;
+    let k = 1.0 + z * if f32_set { estrin(z, &K_F32) } else { estrin(z, &K_F64) };
+    let theta2 = (4.0 * z * (1.0 - z)) * (k * k);
+    let t = t.to_f64();
+    let u = 1.0 - t;
+    let sinc = |w: f64| 1.0 + w * if f32_set { estrin(w, &S_F32) } else { estrin(w, &S_F64) };
+    let wa = (u * k) * sinc(u * u * theta2);
+    // d + 0 turns −0 into +0: the flip is for a·b < 0 only (at a·b = 0 the two half-turn arcs
+    // are different paths, and the general path does not flip either).
+    let wb = ((t * k) * sinc(t * t * theta2)).copysign(d + 0.0);
+    (a * wa + b * wb).cast::<T>()
 }
 
 // ---------------------------------------------------------------------------------------------
