@@ -111,26 +111,6 @@ impl<T: Real> Quaternion<T> {
 // Exact slerp for t in (0, 1): polynomials instead of acos and two sines.
 // ---------------------------------------------------------------------------------------------
 
-/// p(x) = c₀ + c₁x + … by Estrin's scheme (pairs combined with x, then x², x⁴, …): the
-/// dependency chain is log₂ N multiply-adds long instead of N. Fully unrolled for a fixed N.
-#[inline(always)]
-fn estrin<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
-    let mut v = *c;
-    let (mut n, mut p) = (N, x);
-    while n > 1 {
-        let half = n / 2;
-        for i in 0..half {
-            v[i] = v[2 * i] + p * v[2 * i + 1];
-        }
-        if n % 2 == 1 {
-            v[half] = v[n - 1];
-        }
-        n = half + n % 2;
-        p = p * p;
-    }
-    v[0]
-}
-
 /// θ/sin θ = 1 + z·P(z) with z = (1 − cos θ)/2 = sin²(θ/2) ∈ [0, ½] (θ ∈ [0, π/2]): a
 /// function analytic there (its nearest singularity is z = 1, θ = π), so a polynomial converges
 /// geometrically. P is a Chebyshev fit of (θ/sin θ − 1)/z on [0, ½] computed with 60-digit
@@ -192,6 +172,37 @@ const S_F64: [f64; 8] = [
     2.7314447669863995e-15,
 ];
 
+/// `c` in lane pairs: ([c₀, c_H], [c₁, c_{H+1}], …), the second half zero-padded, for
+/// evaluating the two halves of a polynomial side by side.
+const fn halves<const N: usize, const H: usize>(c: &[f64; N]) -> [[f64; 2]; H] {
+    let mut out = [[0.0; 2]; H];
+    let mut i = 0;
+    while i < H {
+        out[i][0] = c[i];
+        if i + H < N {
+            out[i][1] = c[i + H];
+        }
+        i += 1;
+    }
+    out
+}
+
+/// `c` in both lanes.
+const fn both<const N: usize>(c: &[f64; N]) -> [[f64; 2]; N] {
+    let mut out = [[0.0; 2]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = [c[i], c[i]];
+        i += 1;
+    }
+    out
+}
+
+const K_F32_HALVES: [[f64; 2]; 5] = halves(&K_F32);
+const K_F64_HALVES: [[f64; 2]; 11] = halves(&K_F64);
+const S_F32_PAIRS: [[f64; 2]; 5] = both(&S_F32);
+const S_F64_PAIRS: [[f64; 2]; 8] = both(&S_F64);
+
 /// Slerp for t ∈ (0, 1), shortest path, evaluated in f64 for either precision (so f32 results
 /// are rounded once, at the end). With x = |a·b| = cos θ, θ ∈ [0, π/2]:
 /// w_b = sin(tθ)/sin θ = t · (θ/sin θ) · sinc(tθ) and w_a likewise with 1 − t, where
@@ -208,15 +219,31 @@ fn slerp_short<T: Real>(a: Quaternion<T>, b: Quaternion<T>, t: T) -> Quaternion<
     let d = dot_pairs(a, b);
     let x = d.abs();
     let z = (1.0 - x) * 0.5;
-    let k = 1.0 + z * if f32_set { estrin(z, &K_F32) } else { estrin(z, &K_F64) };
+    // K's polynomial as two halves, one per lane: P = lo + z^H·hi.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let p = if f32_set {
+        let [lo, hi] = crate::simd::estrin_lanes([z, z], &K_F32_HALVES);
+        lo + (z4 * z) * hi
+    } else {
+        let [lo, hi] = crate::simd::estrin_lanes([z, z], &K_F64_HALVES);
+        lo + ((z4 * z4) * (z2 * z)) * hi
+    };
+    let k = 1.0 + z * p;
     let theta2 = (4.0 * z * (1.0 - z)) * (k * k);
     let t = t.to_f64();
     let u = 1.0 - t;
-    let sinc = |w: f64| 1.0 + w * if f32_set { estrin(w, &S_F32) } else { estrin(w, &S_F64) };
-    let wa = (u * k) * sinc(u * u * theta2);
+    // Both sincs in one register: lanes [1 − t, t].
+    let w = [u * u * theta2, t * t * theta2];
+    let q = if f32_set {
+        crate::simd::estrin_lanes(w, &S_F32_PAIRS)
+    } else {
+        crate::simd::estrin_lanes(w, &S_F64_PAIRS)
+    };
+    let wa = (u * k) * (1.0 + w[0] * q[0]);
     // d + 0 turns −0 into +0: the flip is for a·b < 0 only (at a·b = 0 the two half-turn arcs
     // are different paths, and the general path does not flip either).
-    let wb = ((t * k) * sinc(t * t * theta2)).copysign(d + 0.0);
+    let wb = ((t * k) * (1.0 + w[1] * q[1])).copysign(d + 0.0);
     (a * wa + b * wb).cast::<T>()
 }
 
