@@ -34,10 +34,17 @@ impl<T: Real> Quaternion<T> {
     /// cos θ = p·q; erratum 6). Equal to the paper's forms q0 (q0⁻¹ q1)ᵗ = q1 (q1⁻¹ q0)¹⁻ᵗ =
     /// (q0 q1⁻¹)¹⁻ᵗ q1 = (q1 q0⁻¹)ᵗ q0 once `end` is put on the same hemisphere as `self`.
     ///
+    /// For 0 < t < 1 the weights come from polynomials evaluated in f64 (θ/sin θ as a function
+    /// of sin²(θ/2), and sin φ/φ for both angles; no acos, sine, square root, division or
+    /// sign branch), so `f32` results are rounded once, at the end. **Accuracy (measured,
+    /// `tests/slerp.rs`):** at most 1.24e-7 rad in `f32` (about one rounding of each component)
+    /// and 4.6ε in `f64` against an independent oracle.
+    ///
     /// Robust at the edges: `slerp(a, b, 0) == a` and `slerp(a, b, 1) == ±b` exactly; nearly
-    /// equal inputs (sin θ → 0) fall back to normalized lerp, which there agrees to rounding;
+    /// equal inputs (sin θ → 0) need no special case (the weights tend to 1 − t and t smoothly);
     /// nearly opposite quaternions are the same rotation, so after the sign flip θ ≤ π/2 and
-    /// nothing is ill-conditioned. `t` outside [0, 1] extrapolates along the same great circle.
+    /// nothing is ill-conditioned. `t` outside [0, 1] extrapolates along the same great circle
+    /// (with library sines). When a·b is exactly 0 (two half-turn arcs), `end` is not flipped.
     /// Precondition: unit inputs.
     ///
     /// ```
