@@ -436,6 +436,14 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
     q: Quaternion<T>,
     intrinsic: bool,
 ) -> ([T; 3], bool) {
+    #[cfg(target_arch = "x86_64")]
+    if T::EPSILON.to_f64() < 1e-10 {
+        // f64 (the condition is a constant): the vector path's polynomial atan2, unless the
+        // quaternion is at or near gimbal lock or out of its range (then the code below).
+        if let Some(a) = crate::batch::to_euler_one_f64::<I, J, K>(q.cast::<f64>(), intrinsic) {
+            return (a.map(T::from_f64), false);
+        }
+    }
     let (i, j, k) = (I, J, K);
     let proper = i == k;
     let k3 = 3 - i - j;

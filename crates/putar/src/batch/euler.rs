@@ -243,6 +243,30 @@ where
     (out, scalar)
 }
 
+/// One f64 quaternion's intrinsic i-j-k angles on the vector path (the same quaternion in
+/// both SSE2 lanes): the polynomial atan2 with one division for all three, instead of three
+/// libm `atan2` calls. `None` when the scalar path must answer (at or near gimbal lock, norm
+/// outside the vector range, NaN or infinite input), exactly as for a lane of
+/// `quats_to_euler`; a `Some` result is never locked.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn to_euler_one_f64<const I: usize, const J: usize, const K: usize>(
+    q: Quaternion<f64>,
+    intrinsic: bool,
+) -> Option<[f64; 3]> {
+    use super::sse2::F64x2;
+    let s = F64x2::splat;
+    let (lo, hi) = lock_band::<f64>();
+    let (out, scalar) =
+        decompose_lanes::<F64x2, I, J, K>([s(q.x), s(q.y), s(q.z), s(q.w)], intrinsic, (s(lo), s(hi)));
+    if F64x2::any(scalar) {
+        return None;
+    }
+    let mut v = [Vector3::new(0.0, 0.0, 0.0); 2];
+    F64x2::store_vec3(out, &mut v);
+    Some([v[0].x, v[0].y, v[0].z])
+}
+
 /// Scalar reference: `to_euler` of each quaternion; returns how many were in gimbal lock.
 #[inline]
 pub(crate) fn quats_to_euler_scalar<T: Real>(

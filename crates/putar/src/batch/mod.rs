@@ -55,6 +55,9 @@ mod scalar;
 mod avx2;
 #[cfg(target_arch = "x86_64")]
 mod sse2;
+/// The single-quaternion f64 `to_euler` fast path (`euler.rs` calls it).
+#[cfg(target_arch = "x86_64")]
+pub(crate) use euler::to_euler_one_f64;
 
 pub use flat::{quats_from_flat, quats_from_flat_mut, vec3s_from_flat, vec3s_from_flat_mut};
 
