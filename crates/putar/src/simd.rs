@@ -346,6 +346,56 @@ extern "C" fn normalize_cold(v: core::arch::x86_64::__m128) -> core::arch::x86_6
     array_to_m128(crate::Quaternion::from_array(m128_to_array(v)).normalize_rescaled().to_array())
 }
 
+/// c₀ + c₁w + … in each of two lanes at once, lane j with its own argument w[j] and its own
+/// coefficients c[i][j] (Estrin's scheme: pairs combined with w, then w², w⁴, …, a dependency chain log₂ N multiply-adds long). Slerp uses it for its two sincs
+/// (for 1 − t and t) and for the two halves of its θ/sin θ polynomial. SSE2 on x86-64, scalar
+/// elsewhere; the same operations in the same order either way, so each lane is bit-identical
+/// to a scalar evaluation.
+#[inline(always)]
+pub(crate) fn estrin_lanes<const N: usize>(w: [f64; 2], c: &[[f64; 2]; N]) -> [f64; 2] {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers, and the store
+    // writes the 16 bytes of `out` (unaligned).
+    unsafe {
+        use core::arch::x86_64::*;
+        let mut v = c.map(|ci| _mm_set_pd(ci[1], ci[0]));
+        let (mut n, mut p) = (N, _mm_set_pd(w[1], w[0]));
+        while n > 1 {
+            let half = n / 2;
+            for i in 0..half {
+                v[i] = _mm_add_pd(v[2 * i], _mm_mul_pd(p, v[2 * i + 1]));
+            }
+            if n % 2 == 1 {
+                v[half] = v[n - 1];
+            }
+            n = half + n % 2;
+            p = _mm_mul_pd(p, p);
+        }
+        let mut out = [0.0f64; 2];
+        _mm_storeu_pd(out.as_mut_ptr(), v[0]);
+        out
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        [0, 1].map(|j| {
+            let mut v = c.map(|ci| ci[j]);
+            let (mut n, mut p) = (N, w[j]);
+            while n > 1 {
+                let half = n / 2;
+                for i in 0..half {
+                    v[i] = v[2 * i] + p * v[2 * i + 1];
+                }
+                if n % 2 == 1 {
+                    v[half] = v[n - 1];
+                }
+                n = half + n % 2;
+                p = p * p;
+            }
+            v[0]
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::{inverse_in_range_f32_ref, normalize_in_range_f32_ref, SingleOps};
@@ -420,55 +470,5 @@ mod tests {
                 assert!(same, "lane {k}: {a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
             }
         }
-    }
-}
-
-/// c₀ + c₁w + … in each of two lanes at once, lane j with its own argument w[j] and its own
-/// coefficients c[i][j] (Estrin's scheme: pairs combined with w, then w², w⁴, …, a dependency chain log₂ N multiply-adds long). Slerp uses it for its two sincs
-/// (for 1 − t and t) and for the two halves of its θ/sin θ polynomial. SSE2 on x86-64, scalar
-/// elsewhere; the same operations in the same order either way, so each lane is bit-identical
-/// to a scalar evaluation.
-#[inline(always)]
-pub(crate) fn estrin_lanes<const N: usize>(w: [f64; 2], c: &[[f64; 2]; N]) -> [f64; 2] {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers, and the store
-    // writes the 16 bytes of `out` (unaligned).
-    unsafe {
-        use core::arch::x86_64::*;
-        let mut v = c.map(|ci| _mm_set_pd(ci[1], ci[0]));
-        let (mut n, mut p) = (N, _mm_set_pd(w[1], w[0]));
-        while n > 1 {
-            let half = n / 2;
-            for i in 0..half {
-                v[i] = _mm_add_pd(v[2 * i], _mm_mul_pd(p, v[2 * i + 1]));
-            }
-            if n % 2 == 1 {
-                v[half] = v[n - 1];
-            }
-            n = half + n % 2;
-            p = _mm_mul_pd(p, p);
-        }
-        let mut out = [0.0f64; 2];
-        _mm_storeu_pd(out.as_mut_ptr(), v[0]);
-        out
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        [0, 1].map(|j| {
-            let mut v = c.map(|ci| ci[j]);
-            let (mut n, mut p) = (N, w[j]);
-            while n > 1 {
-                let half = n / 2;
-                for i in 0..half {
-                    v[i] = v[2 * i] + p * v[2 * i + 1];
-                }
-                if n % 2 == 1 {
-                    v[half] = v[n - 1];
-                }
-                n = half + n % 2;
-                p = p * p;
-            }
-            v[0]
-        })
     }
 }
