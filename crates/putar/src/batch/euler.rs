@@ -243,10 +243,11 @@ where
     (out, scalar)
 }
 
-/// One f64 quaternion's intrinsic i-j-k angles on the vector path (the same quaternion in
-/// both SSE2 lanes): the polynomial atan2 with one division for all three, instead of three
-/// libm `atan2` calls. `None` when the scalar path must answer (at or near gimbal lock, norm
-/// outside the vector range, NaN or infinite input), exactly as for a lane of
+/// One f64 quaternion's intrinsic i-j-k angles (as `decompose_lanes`, in the caller's order)
+/// with the vector path's polynomial atan2 instead of three libm calls: the two outer angles'
+/// atan2 side by side in the two SSE2 lanes, the middle angle's in a second register, one
+/// division each. `None` when the scalar path must answer (at or near gimbal lock, norm outside
+/// the vector range, NaN or infinite input), with the same band and range as a lane of
 /// `quats_to_euler`; a `Some` result is never locked.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
@@ -255,16 +256,42 @@ pub(crate) fn to_euler_one_f64<const I: usize, const J: usize, const K: usize>(
     intrinsic: bool,
 ) -> Option<[f64; 3]> {
     use super::sse2::F64x2;
-    let s = F64x2::splat;
-    let (lo, hi) = lock_band::<f64>();
-    let (out, scalar) =
-        decompose_lanes::<F64x2, I, J, K>([s(q.x), s(q.y), s(q.z), s(q.w)], intrinsic, (s(lo), s(hi)));
-    if F64x2::any(scalar) {
+    let proper = I == K;
+    let k3 = 3 - I - J;
+    let even = parity(I, J);
+    let v = [q.x, q.y, q.z];
+    let (w, qi, qj) = (q.w, v[I], v[J]);
+    let qk = if even { v[k3] } else { -v[k3] };
+    // The scalar code's operations, so the outer atan2 arguments are bit-identical to its.
+    let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
+    let nab = a * a + b * b;
+    let ncd = c * c + d * d;
+    let n2 = nab + ncd;
+    // Written as "in range" so NaN fails it.
+    if !(f64::VEC_MIN <= n2 && n2 <= f64::VEC_MAX) {
         return None;
     }
-    let mut v = [Vector3::new(0.0, 0.0, 0.0); 2];
-    F64x2::store_vec3(out, &mut v);
-    Some([v[0].x, v[0].y, v[0].z])
+    // β = atan2(2 √(nab ncd), nab − ncd), as the vector path.
+    let (yb, xb) = (F64x2::splat(2.0 * (nab * ncd).sqrt()), F64x2::splat(nab - ncd));
+    let rb = atan2_reduce(yb, xb);
+    let beta = atan2_finish(rb, rb.num / rb.den, yb, xb).to_array()[0];
+    let (lo, hi) = lock_band::<f64>();
+    let y = F64x2::new(a * d + b * c, b * c - a * d);
+    let x = F64x2::new(a * c - b * d, a * c + b * d);
+    let r = atan2_reduce(y, x);
+    let [den1, den3] = r.den.to_array();
+    // Outside the band the outer denominators are non-zero (checked anyway: at exact lock
+    // both arguments of an outer atan2 can vanish).
+    if !(lo < beta && beta < hi && den1 > 0.0 && den3 > 0.0) {
+        return None;
+    }
+    let [first, third] = atan2_finish(r, r.num / r.den, y, x).to_array();
+    let (middle, third) = if proper {
+        (beta, third)
+    } else {
+        (beta - core::f64::consts::FRAC_PI_2, if even { 0.0 - third } else { third })
+    };
+    Some(if intrinsic { [first, middle, third] } else { [third, middle, first] })
 }
 
 /// Scalar reference: `to_euler` of each quaternion; returns how many were in gimbal lock.

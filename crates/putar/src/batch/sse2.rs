@@ -26,6 +26,19 @@ pub(crate) struct F32x4(__m128);
 #[derive(Clone, Copy)]
 pub(crate) struct F64x2(__m128d);
 
+impl F64x2 {
+    /// Lanes [a, b].
+    #[inline(always)]
+    pub(crate) fn new(a: f64, b: f64) -> Self {
+        F64x2(sse!(_mm_set_pd(b, a)))
+    }
+    /// The lanes as an array.
+    #[inline(always)]
+    pub(crate) fn to_array(self) -> [f64; 2] {
+        [sse!(_mm_cvtsd_f64(self.0)), sse!(_mm_cvtsd_f64(_mm_unpackhi_pd(self.0, self.0)))]
+    }
+}
+
 /// `_mm_shuffle_ps` immediate: lanes i0, i1 from the first operand, i2, i3 from the second.
 pub(crate) const fn sh(i0: i32, i1: i32, i2: i32, i3: i32) -> i32 {
     i0 | (i1 << 2) | (i2 << 4) | (i3 << 6)
