@@ -364,7 +364,9 @@ impl<T: Real> Quaternion<T> {
     /// (huge and tiny ones are rescaled first); zero, NaN or infinite components give NaN.
     ///
     /// Computed straight from the quaternion with Bernardes & Viollet's method (three `atan2`,
-    /// two `sqrt`): accurate in every range, including the middle angle near ±π/2.
+    /// two `sqrt`): accurate in every range, including the middle angle near ±π/2. The `atan2`
+    /// are the crate's own polynomial ones where it has them (f32; f64 on x86-64 away from
+    /// gimbal lock, within 1.5 ulp of π of libm's in `tests/euler.rs`), libm's otherwise.
     ///
     /// ```
     /// use putar::{DQuat, EulerSeq};

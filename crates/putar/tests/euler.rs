@@ -456,3 +456,54 @@ fn f32_exact_gimbal_lock_is_detected() {
     }
     assert_eq!(n, 24 * 25 * 25 * 2);
 }
+
+/// Bernardes & Viollet with libm's atan2, written here independently of the library: the
+/// reference for f64 `to_euler`, whose x86-64 path uses the crate's polynomial atan2.
+fn libm_angles(q: DQuat, seq: EulerSeq) -> [f64; 3] {
+    let [a0, a1, a2] = seq.axes().map(|a| a.index());
+    let (i, j, k) = if seq.is_intrinsic() { (a0, a1, a2) } else { (a2, a1, a0) };
+    let (proper, k3, even) = (i == k, 3 - i - j, j == (i + 1) % 3);
+    let v = [q.x, q.y, q.z];
+    let qk = if even { v[k3] } else { -v[k3] };
+    let (a, b, c, d) =
+        if proper { (q.w, v[i], v[j], qk) } else { (q.w - v[j], v[i] - qk, v[j] + q.w, v[i] + qk) };
+    let beta = 2.0 * c.hypot(d).atan2(a.hypot(b));
+    let first = (a * d + b * c).atan2(a * c - b * d);
+    let third = (b * c - a * d).atan2(a * c + b * d);
+    let (middle, third) =
+        if proper { (beta, third) } else { (beta - FRAC_PI_2, if even { -third } else { third }) };
+    if seq.is_intrinsic() {
+        [first, middle, third]
+    } else {
+        [third, middle, first]
+    }
+}
+
+#[test]
+fn f64_angles_agree_with_libm_atan2() {
+    // Random rotations and rotations 1e-6…1e-2 rad from gimbal lock (outside the lock band):
+    // every angle within 4 ulp of π (ulp(π) = 2ε) of the libm computation (measured 6.7e-16,
+    // 1.5 ulp).
+    let mut rng = Rng(77);
+    let mut worst = 0f64;
+    for seq in EulerSeq::ALL {
+        let (lo, hi) = middle_range(seq);
+        for n in 0..40_000 {
+            let q = if n % 2 == 0 {
+                rng.quat()
+            } else {
+                let off = 10f64.powf(rng.range(-6.0, -2.0));
+                let middle = if n % 4 == 1 { lo + off } else { hi - off };
+                DQuat::from_euler(seq, [rng.range(-PI, PI), middle, rng.range(-PI, PI)])
+            };
+            let (ours, lock) = q.to_euler(seq);
+            assert!(!lock);
+            let reference = libm_angles(q, seq);
+            for (o, r) in ours.iter().zip(reference) {
+                worst = worst.max(angle_diff(*o, r));
+            }
+        }
+    }
+    println!("f64 to_euler vs libm atan2: max difference {worst:e} rad");
+    assert!(worst <= 8.0 * f64::EPSILON, "{worst:e}");
+}
