@@ -268,7 +268,7 @@ pub(crate) fn to_euler_one_f64<const I: usize, const J: usize, const K: usize>(
     let ncd = c * c + d * d;
     let n2 = nab + ncd;
     // Written as "in range" so NaN fails it.
-    if !(f64::VEC_MIN <= n2 && n2 <= f64::VEC_MAX) {
+    if !(f64::VEC_MIN..=f64::VEC_MAX).contains(&n2) {
         return None;
     }
     // β = atan2(2 √(nab ncd), nab − ncd), as the vector path.
