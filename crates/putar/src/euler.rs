@@ -364,7 +364,9 @@ impl<T: Real> Quaternion<T> {
     /// (huge and tiny ones are rescaled first); zero, NaN or infinite components give NaN.
     ///
     /// Computed straight from the quaternion with Bernardes & Viollet's method (three `atan2`,
-    /// two `sqrt`): accurate in every range, including the middle angle near ±π/2.
+    /// two `sqrt`): accurate in every range, including the middle angle near ±π/2. The `atan2`
+    /// are the crate's own polynomial ones where it has them (f32; f64 on x86-64 away from
+    /// gimbal lock, within 1.5 ulp of π of libm's in `tests/euler.rs`), libm's otherwise.
     ///
     /// ```
     /// use putar::{DQuat, EulerSeq};
@@ -436,6 +438,14 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
     q: Quaternion<T>,
     intrinsic: bool,
 ) -> ([T; 3], bool) {
+    #[cfg(target_arch = "x86_64")]
+    if T::EPSILON.to_f64() < 1e-10 {
+        // f64 (the condition is a constant): the vector path's polynomial atan2, unless the
+        // quaternion is at or near gimbal lock or out of its range (then the code below).
+        if let Some(a) = crate::batch::to_euler_one_f64::<I, J, K>(q.cast::<f64>(), intrinsic) {
+            return (a.map(T::from_f64), false);
+        }
+    }
     let (i, j, k) = (I, J, K);
     let proper = i == k;
     let k3 = 3 - i - j;

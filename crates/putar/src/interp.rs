@@ -34,10 +34,17 @@ impl<T: Real> Quaternion<T> {
     /// cos θ = p·q; erratum 6). Equal to the paper's forms q0 (q0⁻¹ q1)ᵗ = q1 (q1⁻¹ q0)¹⁻ᵗ =
     /// (q0 q1⁻¹)¹⁻ᵗ q1 = (q1 q0⁻¹)ᵗ q0 once `end` is put on the same hemisphere as `self`.
     ///
+    /// For 0 < t < 1 the weights come from polynomials evaluated in f64 (θ/sin θ as a function
+    /// of sin²(θ/2), and sin φ/φ for both angles; no acos, sine, square root, division or
+    /// sign branch), so `f32` results are rounded once, at the end. **Accuracy (measured,
+    /// `tests/slerp.rs`):** at most 1.24e-7 rad in `f32` (about one rounding of each component)
+    /// and 4.6ε in `f64` against an independent oracle.
+    ///
     /// Robust at the edges: `slerp(a, b, 0) == a` and `slerp(a, b, 1) == ±b` exactly; nearly
-    /// equal inputs (sin θ → 0) fall back to normalized lerp, which there agrees to rounding;
+    /// equal inputs (sin θ → 0) need no special case (the weights tend to 1 − t and t smoothly);
     /// nearly opposite quaternions are the same rotation, so after the sign flip θ ≤ π/2 and
-    /// nothing is ill-conditioned. `t` outside [0, 1] extrapolates along the same great circle.
+    /// nothing is ill-conditioned. `t` outside [0, 1] extrapolates along the same great circle
+    /// (with library sines). When a·b is exactly 0 (two half-turn arcs), `end` is not flipped.
     /// Precondition: unit inputs.
     ///
     /// ```
@@ -49,6 +56,11 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn slerp(self, end: Self, t: T) -> Self {
+        if t > T::ZERO && t < T::ONE {
+            // Interpolation proper (predicted: t is almost always strictly inside): the
+            // polynomial kernel. The ends, extrapolation and NaN t take the general path.
+            return slerp_short(self, end, t);
+        }
         let d = self.dot(end);
         let (end, d) = if d < T::ZERO { (-end, -d) } else { (end, d) };
         self.slerp_unflipped(end, d, t)
@@ -100,6 +112,146 @@ impl<T: Real> Quaternion<T> {
         let wb = (t * theta).sin() * inv_s;
         self * wa + end * wb
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exact slerp for t in (0, 1): polynomials instead of acos and two sines.
+// ---------------------------------------------------------------------------------------------
+
+/// θ/sin θ = 1 + z·P(z) with z = (1 − cos θ)/2 = sin²(θ/2) ∈ [0, ½] (θ ∈ [0, π/2]): a
+/// function analytic there (its nearest singularity is z = 1, θ = π), so a polynomial converges
+/// geometrically. P is a Chebyshev fit of (θ/sin θ − 1)/z on [0, ½] computed with 60-digit
+/// arithmetic (mpmath); relative error of 1 + zP with these f64 coefficients: 6.1e-9 for the
+/// f32 set (degree 10), 3.2e-17 for the f64 set (degree 21).
+const K_F32: [f64; 10] = [
+    0.6666666567427804,
+    0.5333372932727949,
+    0.45688470323955716,
+    0.412806052201031,
+    0.2884733566947959,
+    0.9136093885236507,
+    -2.0862712587837464,
+    6.295513868358021,
+    -8.062503346079227,
+    5.511147739957199,
+];
+const K_F64: [f64; 21] = [
+    0.6666666666666667,
+    0.5333333333332864,
+    0.45714285715659597,
+    0.4063492047563086,
+    0.3694084669797175,
+    0.3409886917655436,
+    0.31835035264092015,
+    0.2979467776340002,
+    0.3041717465184401,
+    0.07384425454861401,
+    1.7059859198504694,
+    -8.015738877077943,
+    37.03818105024594,
+    -127.7987182977923,
+    346.9766119514734,
+    -723.5957606018904,
+    1143.1922306113481,
+    -1322.3100058405523,
+    1060.6704907215349,
+    -528.6951190894584,
+    124.90557712021847,
+];
+
+/// sin φ/φ = 1 + w·Q(w) with w = φ² ∈ [0, π²/4] (φ ∈ [0, π/2]); Q a Chebyshev fit as for K.
+/// Relative error of 1 + wQ: 1.1e-10 (f32 set, degree 5), 3.6e-17 (f64 set, degree 8).
+const S_F32: [f64; 5] = [
+    -0.16666666663881236,
+    0.008333332768753579,
+    -0.000198410865614788,
+    2.75364635625748e-06,
+    -2.4080190432969638e-08,
+];
+const S_F64: [f64; 8] = [
+    -0.16666666666666666,
+    0.008333333333333316,
+    -0.00019841269841254974,
+    2.7557319219163234e-06,
+    -2.5052107616996182e-08,
+    1.6058977312464087e-10,
+    -7.643970296798572e-13,
+    2.7314447669863995e-15,
+];
+
+/// `c` in lane pairs: ([c₀, c_H], [c₁, c_{H+1}], …), the second half zero-padded, for
+/// evaluating the two halves of a polynomial side by side.
+const fn halves<const N: usize, const H: usize>(c: &[f64; N]) -> [[f64; 2]; H] {
+    let mut out = [[0.0; 2]; H];
+    let mut i = 0;
+    while i < H {
+        out[i][0] = c[i];
+        if i + H < N {
+            out[i][1] = c[i + H];
+        }
+        i += 1;
+    }
+    out
+}
+
+/// `c` in both lanes.
+const fn both<const N: usize>(c: &[f64; N]) -> [[f64; 2]; N] {
+    let mut out = [[0.0; 2]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = [c[i], c[i]];
+        i += 1;
+    }
+    out
+}
+
+const K_F32_HALVES: [[f64; 2]; 5] = halves(&K_F32);
+const K_F64_HALVES: [[f64; 2]; 11] = halves(&K_F64);
+const S_F32_PAIRS: [[f64; 2]; 5] = both(&S_F32);
+const S_F64_PAIRS: [[f64; 2]; 8] = both(&S_F64);
+
+/// Slerp for t ∈ (0, 1), shortest path, evaluated in f64 for either precision (so f32 results
+/// are rounded once, at the end). With x = |a·b| = cos θ, θ ∈ [0, π/2]:
+/// w_b = sin(tθ)/sin θ = t · (θ/sin θ) · sinc(tθ) and w_a likewise with 1 − t, where
+/// θ/sin θ = K(z), z = (1 − x)/2, and θ² = K² sin²θ = 4z(1 − z)K² (sin²θ = 1 − x² exactly),
+/// so there is no acos, no sine, no square root and no division: three polynomials, the two
+/// sincs independent. Nothing is singular at θ → 0 (K → 1, the weights → 1 − t, t). The
+/// shortest-path flip is the sign of w_b (no branch on the coin flip a·b < 0). 1 − x is exact
+/// for x ≥ ½ (Sterbenz), so z carries no cancellation error where θ is small.
+#[inline(always)]
+fn slerp_short<T: Real>(a: Quaternion<T>, b: Quaternion<T>, t: T) -> Quaternion<T> {
+    let f32_set = T::EPSILON.to_f64() > 1e-10;
+    let (a, b) = (a.cast::<f64>(), b.cast::<f64>());
+    // For f32 inputs the products are exact in f64 and the sum nearly so.
+    let d = dot_pairs(a, b);
+    let x = d.abs();
+    let z = (1.0 - x) * 0.5;
+    // K's polynomial as two halves, one per lane: P = lo + z^H·hi.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let p = if f32_set {
+        let [lo, hi] = crate::simd::estrin_lanes([z, z], &K_F32_HALVES);
+        lo + (z4 * z) * hi
+    } else {
+        let [lo, hi] = crate::simd::estrin_lanes([z, z], &K_F64_HALVES);
+        lo + ((z4 * z4) * (z2 * z)) * hi
+    };
+    let k = 1.0 + z * p;
+    let theta2 = (4.0 * z * (1.0 - z)) * (k * k);
+    let t = t.to_f64();
+    let u = 1.0 - t;
+    // Both sincs in one register: lanes [1 − t, t].
+    let w = [u * u * theta2, t * t * theta2];
+    let q = if f32_set {
+        crate::simd::estrin_lanes(w, &S_F32_PAIRS)
+    } else {
+        crate::simd::estrin_lanes(w, &S_F64_PAIRS)
+    };
+    let wa = (u * k) * (1.0 + w[0] * q[0]);
+    // d + 0 turns −0 into +0: the flip is for a·b < 0 only (at a·b = 0 the two half-turn arcs
+    // are different paths, and the general path does not flip either).
+    let wb = ((t * k) * (1.0 + w[1] * q[1])).copysign(d + 0.0);
+    (a * wa + b * wb).cast::<T>()
 }
 
 // ---------------------------------------------------------------------------------------------
