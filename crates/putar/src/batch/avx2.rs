@@ -135,6 +135,10 @@ impl Lanes for F32x8 {
         F32x8(avx!(_mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0)))
     }
     #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F32x8(avx!(_mm256_min_ps(self.0, o.0)))
+    }
+    #[inline(always)]
     fn lt(self, o: Self) -> Self {
         F32x8(avx!(_mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0)))
     }
@@ -205,19 +209,27 @@ impl Lanes for F32x8 {
     fn has_stream() -> bool {
         true
     }
+    const STREAM_ALIGN: usize = 32;
     #[inline(always)]
     fn stream_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
-        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); every 128-bit half goes
-        // to a 16-byte aligned address (start asserted, offsets multiples of 4 f32). AVX per the
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
+        // Halves go to f32 0 (a.lo), 4 (b.lo), 8 (c.lo), 12 (a.hi), 16 (b.hi), 20 (c.hi):
+        // paired into whole 32-byte stores, which fill the write-combining buffers in half the
+        // stores of 16-byte ones.
+        let s = avx!([
+            _mm256_permute2f128_ps::<0x20>(a, b),
+            _mm256_permute2f128_ps::<0x30>(c, a),
+            _mm256_permute2f128_ps::<0x31>(b, c),
+        ]);
+        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); every store goes to a
+        // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
         // invariant.
         unsafe {
-            let regs = interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0);
-            for (k, x) in regs.iter().enumerate() {
-                _mm_stream_ps(p.add(4 * k), _mm256_castps256_ps128(*x));
-                _mm_stream_ps(p.add(4 * k + 12), _mm256_extractf128_ps::<1>(*x));
+            for (k, x) in s.iter().enumerate() {
+                _mm256_stream_ps(p.add(8 * k), *x);
             }
         }
     }
@@ -225,14 +237,21 @@ impl Lanes for F32x8 {
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
-        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        // SAFETY: 32 f32 in bounds (asserted), each 128-bit half 16-byte aligned. AVX per the
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let [r0, r1, r2, r3] = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        // Row k holds quaternion k (low half) and k + 4 (high half): pair the halves of
+        // neighbouring rows into whole 32-byte stores of quaternions 2j, 2j + 1.
+        let s = avx!([
+            _mm256_permute2f128_ps::<0x20>(r0, r1),
+            _mm256_permute2f128_ps::<0x20>(r2, r3),
+            _mm256_permute2f128_ps::<0x31>(r0, r1),
+            _mm256_permute2f128_ps::<0x31>(r2, r3),
+        ]);
+        // SAFETY: 32 f32 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
         unsafe {
-            for (k, row) in rows.iter().enumerate() {
-                _mm_stream_ps(p.add(4 * k), _mm256_castps256_ps128(*row));
-                _mm_stream_ps(p.add(4 * k + 16), _mm256_extractf128_ps::<1>(*row));
+            for (k, x) in s.iter().enumerate() {
+                _mm256_stream_ps(p.add(8 * k), *x);
             }
         }
     }
@@ -240,15 +259,27 @@ impl Lanes for F32x8 {
     fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
-        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
-        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every chunk goes to a
-        // 16-byte aligned address (start asserted, offsets multiples of 4 f32). AVX per the
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
+        // Chunk h's low half goes to f32 4h, its high half to 36 + 4h: paired into whole
+        // 32-byte stores (f32 8j..8j+8), the middle one straddling the two halves.
+        let s = avx!([
+            _mm256_permute2f128_ps::<0x20>(c[0], c[1]),
+            _mm256_permute2f128_ps::<0x20>(c[2], c[3]),
+            _mm256_permute2f128_ps::<0x20>(c[4], c[5]),
+            _mm256_permute2f128_ps::<0x20>(c[6], c[7]),
+            _mm256_permute2f128_ps::<0x30>(c[8], c[0]),
+            _mm256_permute2f128_ps::<0x31>(c[1], c[2]),
+            _mm256_permute2f128_ps::<0x31>(c[3], c[4]),
+            _mm256_permute2f128_ps::<0x31>(c[5], c[6]),
+            _mm256_permute2f128_ps::<0x31>(c[7], c[8]),
+        ]);
+        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every store goes to a
+        // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
         // invariant.
         unsafe {
-            for (h, c) in chunks.iter().enumerate() {
-                _mm_stream_ps(p.add(4 * h), _mm256_castps256_ps128(*c));
-                _mm_stream_ps(p.add(36 + 4 * h), _mm256_extractf128_ps::<1>(*c));
+            for (k, x) in s.iter().enumerate() {
+                _mm256_stream_ps(p.add(8 * k), *x);
             }
         }
     }
@@ -317,14 +348,13 @@ impl Lanes for F32x8 {
     fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
         let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        // SAFETY: 32 f32 in bounds (asserted), each 128-bit half 16-byte aligned. AVX per the
-        // invariant.
+        // SAFETY: 32 f32 in bounds (asserted); row k (quaternions 2k, 2k+1) goes whole to the
+        // 32-byte aligned f32 8k. AVX per the invariant.
         unsafe {
             for (k, row) in rows.iter().enumerate() {
-                _mm_stream_ps(p.add(8 * k), _mm256_castps256_ps128(*row));
-                _mm_stream_ps(p.add(8 * k + 4), _mm256_extractf128_ps::<1>(*row));
+                _mm256_stream_ps(p.add(8 * k), *row);
             }
         }
     }
@@ -388,6 +418,10 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn abs(self) -> Self {
         F64x4(avx!(_mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0)))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F64x4(avx!(_mm256_min_pd(self.0, o.0)))
     }
     #[inline(always)]
     fn lt(self, o: Self) -> Self {

@@ -134,6 +134,12 @@ pub(crate) trait Lanes:
     }
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
+    /// Lane-wise minimum; where either lane is NaN the lane of `o` (as `minps`), so
+    /// `one.min(x)` keeps a NaN `x`.
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        Self::select(self.lt(o), self, o)
+    }
     /// Lane masks are registers with all bits set (true) or clear (false).
     fn lt(self, o: Self) -> Self;
     fn le(self, o: Self) -> Self;
@@ -161,15 +167,18 @@ pub(crate) trait Lanes:
     fn has_stream() -> bool {
         false
     }
-    /// As `store_vec3` with streaming stores; `out` starts on a 16-byte boundary.
+    /// The alignment (bytes) the `stream_*` stores need at the start of their output: 16, or
+    /// 32 for backends whose streaming stores are whole 256-bit registers.
+    const STREAM_ALIGN: usize = 16;
+    /// As `store_vec3` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     fn stream_vec3(r: [Self; 3], out: &mut [Vector3<Self::S>]) {
         Self::store_vec3(r, out)
     }
-    /// As `store_quat` with streaming stores; `out` starts on a 16-byte boundary.
+    /// As `store_quat` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::store_quat(r, out)
     }
-    /// As `store_mat3` with streaming stores; `out` starts on a 16-byte boundary.
+    /// As `store_mat3` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]) {
         Self::store_mat3(r, out)
     }
@@ -197,7 +206,7 @@ pub(crate) trait Lanes:
     fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::store_quat(r, out)
     }
-    /// As `store_quat_any` with streaming stores; `out` starts on a 16-byte boundary.
+    /// As `store_quat_any` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     #[inline(always)]
     fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::stream_quat(r, out)
@@ -330,7 +339,8 @@ fn prefetch_ahead<L: Lanes, E>(group: &[E]) {
 }
 
 /// For a large output: how many leading elements to write with the scalar path so that the
-/// rest starts on a 16-byte boundary (`None`: use ordinary stores).
+/// rest starts on a `L::STREAM_ALIGN` boundary (`None`: use ordinary stores, also when no
+/// head of fewer than `N` elements reaches the boundary).
 #[inline(always)]
 fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
     let size = core::mem::size_of::<E>();
@@ -339,7 +349,9 @@ fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
         return None;
     }
     let addr = out.as_ptr() as usize;
-    (0..4).find(|k| (addr + k * size) % 16 == 0)
+    // Groups of N elements are whole multiples of the alignment (N·size: 96, 128 or 288 bytes
+    // for 8 f32 vectors, quaternions, matrices), so an aligned start keeps every group aligned.
+    (0..L::N).find(|k| (addr + k * size) % L::STREAM_ALIGN == 0)
 }
 
 /// Runs a kernel over `(inputs, out)`, splitting off an unaligned head for streaming stores
@@ -545,6 +557,37 @@ fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     ])
 }
 
+/// sin r / r as a polynomial in z = r², r ∈ [0, π/2] (`SIN_HALF_PI`'s series).
+#[inline(always)]
+fn sinc_half_pi<L: Lanes>(z: L) -> L {
+    z.mul_add(horner(z, L::S::SIN_HALF_PI), L::splat(L::S::ONE))
+}
+
+/// Slerp of one group at one t strictly inside (0, 1), with the weights written as
+/// sin(tθ)/sin θ = t · S(t²θ²) / S(θ²), S(z) = sin √z / √z: no 0/0 as θ → 0 (S(0) = 1 gives
+/// the chord weights 1 − t, t exactly, so no special case for d ≈ 1), no sin θ from a second
+/// square root, and a divisor S(θ²) ∈ [2/π, 1]. d is clamped to 1 (rounding of unit inputs),
+/// keeping NaN.
+#[inline(always)]
+fn slerp_inner_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L, u: L, t2: L, u2: L) -> [L; 4] {
+    let d = dot4(a, b);
+    // Put b on a's hemisphere (−0 is not flipped, as in the scalar code).
+    let flip = d.lt(L::splat(L::S::ZERO)).and(L::sign_bit());
+    let b = [b[0].xor(flip), b[1].xor(flip), b[2].xor(flip), b[3].xor(flip)];
+    let d = L::splat(L::S::ONE).min(d.xor(flip));
+    let theta = acos_unit(d);
+    let z = theta * theta;
+    let inv = L::splat(L::S::ONE) / sinc_half_pi(z);
+    let wa = (u * inv) * sinc_half_pi(u2 * z);
+    let wb = (t * inv) * sinc_half_pi(t2 * z);
+    [
+        a[0].mul_add(wa, b[0] * wb),
+        a[1].mul_add(wa, b[1] * wb),
+        a[2].mul_add(wa, b[2] * wb),
+        a[3].mul_add(wa, b[3] * wb),
+    ]
+}
+
 /// Nlerp of one group; `None` when a lane's norm needs the rescaling scalar path.
 #[inline(always)]
 fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
@@ -603,90 +646,159 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
 }
 
-macro_rules! pairs_kernel {
-    ($name:ident, $each:ident, $lanes:ident, $scalar:ident, $scalar_each:ident) => {
-        #[inline(always)]
-        pub(crate) fn $name<L: Lanes>(
-            a: &[Quaternion<L::S>],
-            b: &[Quaternion<L::S>],
-            t: L::S,
-            out: &mut [Quaternion<L::S>],
-        ) {
-            #[inline(always)]
-            fn body<L: Lanes, const STREAM: bool>(
-                t: L::S,
-                a: &[Quaternion<L::S>],
-                b: &[Quaternion<L::S>],
-                out: &mut [Quaternion<L::S>],
-            ) {
-                let tv = L::splat(t);
-                let mut ca = a.chunks_exact(L::N);
-                let mut cb = b.chunks_exact(L::N);
-                let mut co = out.chunks_exact_mut(L::N);
-                for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-                    if STREAM {
-                        prefetch_ahead::<L, _>(x);
-                        prefetch_ahead::<L, _>(y);
-                    }
-                    // One t for all lanes, so any lane order of the quaternions will do.
-                    match $lanes(L::load_quat_any(x), L::load_quat_any(y), tv) {
-                        Some(r) if STREAM => L::stream_quat_any(r, o),
-                        Some(r) => L::store_quat_any(r, o),
-                        None => scalar::$scalar(x, y, t, o),
-                    }
-                }
-                scalar::$scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
-            }
-            let body_t = |a: &[Quaternion<L::S>], b: &[Quaternion<L::S>], o: &mut [Quaternion<L::S>]| {
-                body::<L, true>(t, a, b, o)
-            };
-            let body_f = |a: &[Quaternion<L::S>], b: &[Quaternion<L::S>], o: &mut [Quaternion<L::S>]| {
-                body::<L, false>(t, a, b, o)
-            };
-            match stream_head::<L, _>(out) {
-                Some(h) => {
-                    let (head, tail) = out.split_at_mut(h);
-                    let (a0, a1) = a.split_at(h.min(a.len()));
-                    let (b0, b1) = b.split_at(h.min(b.len()));
-                    scalar::$scalar(a0, b0, t, head);
-                    body_t(a1, b1, tail);
-                    L::fence();
-                }
-                None => body_f(a, b, out),
-            }
-        }
+type Q<L> = Quaternion<<L as Lanes>::S>;
 
-        #[inline(always)]
-        pub(crate) fn $each<L: Lanes>(
-            a: &[Quaternion<L::S>],
-            b: &[Quaternion<L::S>],
-            t: &[L::S],
-            out: &mut [Quaternion<L::S>],
-        ) {
-            let mut ca = a.chunks_exact(L::N);
-            let mut cb = b.chunks_exact(L::N);
-            let mut ct = t.chunks_exact(L::N);
-            let mut co = out.chunks_exact_mut(L::N);
-            for (((x, y), tt), o) in (&mut ca).zip(&mut cb).zip(&mut ct).zip(&mut co) {
-                match $lanes(L::load_quat(x), L::load_quat(y), L::load(tt)) {
-                    Some(r) => L::store_quat(r, o),
-                    None => scalar::$scalar_each(x, y, tt, o),
-                }
-            }
-            scalar::$scalar_each(ca.remainder(), cb.remainder(), ct.remainder(), co.into_remainder());
-        }
-    };
+/// The lane kernel of a pair interpolation at one `t`, with its per-call constants. (A trait
+/// with `#[inline(always)]` rather than a closure: closures are separate functions without
+/// the entry point's target features, and their intrinsics would not inline.)
+trait OneT<L: Lanes>: Copy {
+    /// Interpolates a group; `None` sends it to the scalar path.
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]>;
 }
 
-pairs_kernel!(slerp_pairs, slerp_pairs_each, slerp_lanes, slerp_pairs, slerp_pairs_each);
-pairs_kernel!(nlerp_pairs, nlerp_pairs_each, nlerp_lanes, nlerp_pairs, nlerp_pairs_each);
-pairs_kernel!(
-    slerp_fast_pairs,
-    slerp_fast_pairs_each,
-    slerp_fast_lanes,
-    slerp_fast_pairs,
-    slerp_fast_pairs_each
-);
+/// Slerp strictly inside (0, 1): t, 1 − t and their squares.
+#[derive(Clone, Copy)]
+struct SlerpInner<L>(L, L, L, L);
+impl<L: Lanes> OneT<L> for SlerpInner<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        Some(slerp_inner_lanes(a, b, self.0, self.1, self.2, self.3))
+    }
+}
+
+/// Slerp at any t (the ends exactly, extrapolation, NaN).
+#[derive(Clone, Copy)]
+struct SlerpAny<L>(L);
+impl<L: Lanes> OneT<L> for SlerpAny<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        slerp_lanes(a, b, self.0)
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Nlerp<L>(L);
+impl<L: Lanes> OneT<L> for Nlerp<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        nlerp_lanes(a, b, self.0)
+    }
+}
+
+#[derive(Clone, Copy)]
+struct SlerpFast<L>(L);
+impl<L: Lanes> OneT<L> for SlerpFast<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        slerp_fast_lanes(a, b, self.0)
+    }
+}
+
+/// A pair interpolation at one `t` over whole slices: `k` interpolates the groups (the choice
+/// of kernel made once per call, so the loop holds no dispatch); groups it declines go to
+/// `scalar(a, b, t, out)`, which also takes the tail and, for streaming outputs, the head.
+#[inline(always)]
+fn pairs_one_t<L: Lanes, K: OneT<L>>(
+    k: K,
+    scalar: fn(&[Q<L>], &[Q<L>], L::S, &mut [Q<L>]),
+    a: &[Q<L>],
+    b: &[Q<L>],
+    t: L::S,
+    out: &mut [Q<L>],
+) {
+    #[inline(always)]
+    fn body<L: Lanes, K: OneT<L>, const STREAM: bool>(
+        k: K,
+        scalar: fn(&[Q<L>], &[Q<L>], L::S, &mut [Q<L>]),
+        a: &[Q<L>],
+        b: &[Q<L>],
+        t: L::S,
+        out: &mut [Q<L>],
+    ) {
+        let mut ca = a.chunks_exact(L::N);
+        let mut cb = b.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+            if STREAM {
+                prefetch_ahead::<L, _>(x);
+                prefetch_ahead::<L, _>(y);
+            }
+            // One t for all lanes, so any lane order of the quaternions will do.
+            match k.lanes(L::load_quat_any(x), L::load_quat_any(y)) {
+                Some(r) if STREAM => L::stream_quat_any(r, o),
+                Some(r) => L::store_quat_any(r, o),
+                None => scalar(x, y, t, o),
+            }
+        }
+        scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
+    }
+    match stream_head::<L, _>(out) {
+        Some(h) => {
+            let (head, tail) = out.split_at_mut(h);
+            let (a0, a1) = a.split_at(h.min(a.len()));
+            let (b0, b1) = b.split_at(h.min(b.len()));
+            scalar(a0, b0, t, head);
+            body::<L, K, true>(k, scalar, a1, b1, t, tail);
+            L::fence();
+        }
+        None => body::<L, K, false>(k, scalar, a, b, t, out),
+    }
+}
+
+/// Runs a lane kernel `$lanes(a, b, t)` with one `t` per element over whole groups; the
+/// groups it declines and the tail go to `$scalar` (a per-element-`t` scalar kernel).
+macro_rules! pairs_each_t {
+    ($lanes:ident, $scalar:path, $a:expr, $b:expr, $t:expr, $out:expr) => {{
+        let mut ca = $a.chunks_exact(L::N);
+        let mut cb = $b.chunks_exact(L::N);
+        let mut ct = $t.chunks_exact(L::N);
+        let mut co = $out.chunks_exact_mut(L::N);
+        for (((x, y), tt), o) in (&mut ca).zip(&mut cb).zip(&mut ct).zip(&mut co) {
+            match $lanes(L::load_quat(x), L::load_quat(y), L::load(tt)) {
+                Some(r) => L::store_quat(r, o),
+                None => $scalar(x, y, tt, o),
+            }
+        }
+        $scalar(ca.remainder(), cb.remainder(), ct.remainder(), co.into_remainder());
+    }};
+}
+
+#[inline(always)]
+pub(crate) fn slerp_pairs<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: L::S, out: &mut [Q<L>]) {
+    let s = scalar::slerp_pairs::<L::S>;
+    if L::S::ZERO < t && t < L::S::ONE {
+        let u = L::S::ONE - t;
+        let k = SlerpInner(L::splat(t), L::splat(u), L::splat(t * t), L::splat(u * u));
+        pairs_one_t(k, s, a, b, t, out)
+    } else {
+        pairs_one_t(SlerpAny(L::splat(t)), s, a, b, t, out)
+    }
+}
+
+#[inline(always)]
+pub(crate) fn slerp_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S], out: &mut [Q<L>]) {
+    pairs_each_t!(slerp_lanes, scalar::slerp_pairs_each, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn nlerp_pairs<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: L::S, out: &mut [Q<L>]) {
+    pairs_one_t(Nlerp(L::splat(t)), scalar::nlerp_pairs::<L::S>, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn nlerp_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S], out: &mut [Q<L>]) {
+    pairs_each_t!(nlerp_lanes, scalar::nlerp_pairs_each, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn slerp_fast_pairs<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: L::S, out: &mut [Q<L>]) {
+    pairs_one_t(SlerpFast(L::splat(t)), scalar::slerp_fast_pairs::<L::S>, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn slerp_fast_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S], out: &mut [Q<L>]) {
+    pairs_each_t!(slerp_fast_lanes, scalar::slerp_fast_pairs_each, a, b, t, out)
+}
 
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {

@@ -111,6 +111,10 @@ impl Lanes for F32x4 {
         F32x4(sse!(_mm_andnot_ps(_mm_set1_ps(-0.0), self.0)))
     }
     #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F32x4(sse!(_mm_min_ps(self.0, o.0)))
+    }
+    #[inline(always)]
     fn lt(self, o: Self) -> Self {
         F32x4(sse!(_mm_cmplt_ps(self.0, o.0)))
     }
@@ -381,6 +385,10 @@ impl Lanes for F64x2 {
     #[inline(always)]
     fn abs(self) -> Self {
         F64x2(sse!(_mm_andnot_pd(_mm_set1_pd(-0.0), self.0)))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F64x2(sse!(_mm_min_pd(self.0, o.0)))
     }
     #[inline(always)]
     fn lt(self, o: Self) -> Self {
