@@ -359,6 +359,62 @@ impl Lanes for F32x8 {
         }
     }
     #[inline(always)]
+    fn load_quat_raw(q: &[Quaternion<f32>]) -> [Self; 4] {
+        assert!(q.len() >= 8);
+        let p = q.as_ptr() as *const f32;
+        // SAFETY: 32 contiguous f32 in bounds (asserted); register k holds quaternions 2k
+        // (low half) and 2k+1 (high half) as stored. AVX per the invariant.
+        unsafe { [0, 1, 2, 3].map(|k| F32x8(_mm256_loadu_ps(p.add(8 * k)))) }
+    }
+    #[inline(always)]
+    fn raw_dot(a: [Self; 4], b: [Self; 4]) -> Self {
+        // Three horizontal adds leave the dot of quaternion 2k in lane k of the low half and
+        // of 2k+1 in lane k of the high half: 9 operations instead of two transposes.
+        avx!({
+            let p: [__m256; 4] = core::array::from_fn(|k| _mm256_mul_ps(a[k].0, b[k].0));
+            F32x8(_mm256_hadd_ps(_mm256_hadd_ps(p[0], p[1]), _mm256_hadd_ps(p[2], p[3])))
+        })
+    }
+    #[inline(always)]
+    fn raw_combine(a: [Self; 4], wa: Self, b: [Self; 4], wb: Self) -> [Self; 4] {
+        // Register k needs the weights of lane k of each half, broadcast over its half.
+        avx!({
+            let (wa, wb) = (wa.0, wb.0);
+            let w = [
+                (_mm256_permute_ps::<0x00>(wa), _mm256_permute_ps::<0x00>(wb)),
+                (_mm256_permute_ps::<0x55>(wa), _mm256_permute_ps::<0x55>(wb)),
+                (_mm256_permute_ps::<0xAA>(wa), _mm256_permute_ps::<0xAA>(wb)),
+                (_mm256_permute_ps::<0xFF>(wa), _mm256_permute_ps::<0xFF>(wb)),
+            ];
+            core::array::from_fn(|k| F32x8(_mm256_fmadd_ps(a[k].0, w[k].0, _mm256_mul_ps(b[k].0, w[k].1))))
+        })
+    }
+    #[inline(always)]
+    fn store_quat_raw(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); register k is
+        // quaternions 2k, 2k+1 (the order of `load_quat_raw`). AVX per the invariant.
+        unsafe {
+            for (k, x) in r.iter().enumerate() {
+                _mm256_storeu_ps(p.add(8 * k), x.0);
+            }
+        }
+    }
+    #[inline(always)]
+    fn stream_quat_raw(r: [Self; 4], out: &mut [Quaternion<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        // SAFETY: 32 f32 in bounds (asserted); each register goes whole to the 32-byte aligned
+        // f32 8k. AVX per the invariant.
+        unsafe {
+            for (k, x) in r.iter().enumerate() {
+                _mm256_stream_ps(p.add(8 * k), x.0);
+            }
+        }
+    }
+    #[inline(always)]
     fn load_mat3(m: &[Matrix3<f32>]) -> [Self; 9] {
         assert!(m.len() >= 8);
         let p = m.as_ptr() as *const f32;

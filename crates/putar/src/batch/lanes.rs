@@ -24,6 +24,9 @@ pub(crate) trait PolyReal: Real {
     /// sin r ≈ r + r·z·S(z), z = r², on the wider |r| ≤ π/2 (no argument reduction needed
     /// for slerp's angles); highest degree first.
     const SIN_HALF_PI: &'static [Self];
+    /// sin r / r ≈ 1 + z·C(z), z = r², r ∈ [0, π/2]; highest degree first. Slerp's weights
+    /// are ratios of it.
+    const SINC: &'static [Self];
     /// π/2 split into three parts for Cody–Waite argument reduction (first parts exact in products).
     const PIO2: [Self; 3];
     /// Beyond this |argument| the vector sine hands the group to the scalar path.
@@ -41,6 +44,14 @@ impl PolyReal for f32 {
     const SIN_LIMIT: f32 = 8192.0;
     // Taylor series to r¹³: the first omitted term is below 7e-10 at π/2.
     const SIN_HALF_PI: &'static [f32] = &to_f32(sin_taylor::<6>());
+    // Fitted here (weighted least squares iterated towards minimax, relative error of the
+    // whole 1 + z·C(z) below 7e-9 on [0, (π/2)²]: under the f32 rounding of its evaluation).
+    const SINC: &'static [f32] = &[
+        2.605_703_556_688_727_7e-6,
+        -1.980_956_981_784_677_8e-4,
+        8.333_065_821_274_514e-3,
+        -1.666_665_953_504_415_7e-1,
+    ];
 }
 
 const fn to_f32<const N: usize>(a: [f64; N]) -> [f32; N] {
@@ -98,6 +109,7 @@ const SIN64: [f64; 8] = sin_taylor::<8>();
 const COS64: [f64; 8] = cos_taylor::<8>();
 const ASIN64: [f64; 26] = asin_taylor::<26>();
 const SIN64_HALF_PI: [f64; 11] = sin_taylor::<11>();
+const SINC64: [f64; 10] = sin_taylor::<10>();
 
 impl PolyReal for f64 {
     // Taylor series: on |r| ≤ π/4 the first omitted terms are below 1e-19; the arc-sine series
@@ -109,6 +121,8 @@ impl PolyReal for f64 {
     const SIN_LIMIT: f64 = 1.0e6;
     // Taylor series to r²³: the first omitted term is below 6e-21 at π/2.
     const SIN_HALF_PI: &'static [f64] = &SIN64_HALF_PI;
+    // Taylor series of sin r / r to z¹⁰: the first omitted term is below 1e-18 at π/2.
+    const SINC: &'static [f64] = &SINC64;
 }
 
 /// A register of `N` lanes of `S`, with the arithmetic the kernels need.
@@ -210,6 +224,35 @@ pub(crate) trait Lanes:
     #[inline(always)]
     fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::stream_quat(r, out)
+    }
+    /// `N` quaternions as they lie in memory, in registers of the backend's choosing (the
+    /// "pair-weight" layout): for kernels that only weight and add whole quaternions, which
+    /// need no transpose. By default the layout is `load_quat_any`'s x, y, z, w registers.
+    #[inline(always)]
+    fn load_quat_raw(q: &[Quaternion<Self::S>]) -> [Self; 4] {
+        Self::load_quat_any(q)
+    }
+    /// The `N` dot products of two groups in the raw layout, one per lane, in the lane order
+    /// `raw_combine` takes its weights in.
+    #[inline(always)]
+    fn raw_dot(a: [Self; 4], b: [Self; 4]) -> Self {
+        dot4(a, b)
+    }
+    /// `a · wa + b · wb` per quaternion (one weight per lane, in `raw_dot`'s order), in the raw
+    /// layout.
+    #[inline(always)]
+    fn raw_combine(a: [Self; 4], wa: Self, b: [Self; 4], wb: Self) -> [Self; 4] {
+        core::array::from_fn(|k| a[k].mul_add(wa, b[k] * wb))
+    }
+    /// Stores a group in the raw layout.
+    #[inline(always)]
+    fn store_quat_raw(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::store_quat_any(r, out)
+    }
+    /// As `store_quat_raw` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
+    #[inline(always)]
+    fn stream_quat_raw(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::stream_quat_any(r, out)
     }
     /// `N` matrices as nine registers in memory order (column-major: m00, m10, m20, m01, …).
     fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
@@ -557,10 +600,10 @@ fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     ])
 }
 
-/// sin r / r as a polynomial in z = r², r ∈ [0, π/2] (`SIN_HALF_PI`'s series).
+/// sin r / r as a polynomial in z = r², r ∈ [0, π/2].
 #[inline(always)]
 fn sinc_half_pi<L: Lanes>(z: L) -> L {
-    z.mul_add(horner(z, L::S::SIN_HALF_PI), L::splat(L::S::ONE))
+    z.mul_add(horner(z, L::S::SINC), L::splat(L::S::ONE))
 }
 
 /// Slerp of one group at one t strictly inside (0, 1), with the weights written as
@@ -570,22 +613,18 @@ fn sinc_half_pi<L: Lanes>(z: L) -> L {
 /// keeping NaN.
 #[inline(always)]
 fn slerp_inner_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L, u: L, t2: L, u2: L) -> [L; 4] {
-    let d = dot4(a, b);
-    // Put b on a's hemisphere (−0 is not flipped, as in the scalar code).
+    // a and b in the raw layout: only the dot products and the weights are per lane.
+    let d = L::raw_dot(a, b);
+    // Put b on a's hemisphere (−0 is not flipped, as in the scalar code): b's weight takes
+    // the sign instead of b.
     let flip = d.lt(L::splat(L::S::ZERO)).and(L::sign_bit());
-    let b = [b[0].xor(flip), b[1].xor(flip), b[2].xor(flip), b[3].xor(flip)];
     let d = L::splat(L::S::ONE).min(d.xor(flip));
     let theta = acos_unit(d);
     let z = theta * theta;
     let inv = L::splat(L::S::ONE) / sinc_half_pi(z);
     let wa = (u * inv) * sinc_half_pi(u2 * z);
     let wb = (t * inv) * sinc_half_pi(t2 * z);
-    [
-        a[0].mul_add(wa, b[0] * wb),
-        a[1].mul_add(wa, b[1] * wb),
-        a[2].mul_add(wa, b[2] * wb),
-        a[3].mul_add(wa, b[3] * wb),
-    ]
+    L::raw_combine(a, wa, b, wb.xor(flip))
 }
 
 /// Nlerp of one group; `None` when a lane's norm needs the rescaling scalar path.
@@ -652,6 +691,9 @@ type Q<L> = Quaternion<<L as Lanes>::S>;
 /// with `#[inline(always)]` rather than a closure: closures are separate functions without
 /// the entry point's target features, and their intrinsics would not inline.)
 trait OneT<L: Lanes>: Copy {
+    /// True when `lanes` takes and returns the raw layout (`load_quat_raw`), false for x, y,
+    /// z, w registers (`load_quat_any`).
+    const RAW: bool = false;
     /// Interpolates a group; `None` sends it to the scalar path.
     fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]>;
 }
@@ -660,6 +702,7 @@ trait OneT<L: Lanes>: Copy {
 #[derive(Clone, Copy)]
 struct SlerpInner<L>(L, L, L, L);
 impl<L: Lanes> OneT<L> for SlerpInner<L> {
+    const RAW: bool = true;
     #[inline(always)]
     fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
         Some(slerp_inner_lanes(a, b, self.0, self.1, self.2, self.3))
@@ -724,8 +767,15 @@ fn pairs_one_t<L: Lanes, K: OneT<L>>(
                 prefetch_ahead::<L, _>(y);
             }
             // One t for all lanes, so any lane order of the quaternions will do.
-            match k.lanes(L::load_quat_any(x), L::load_quat_any(y)) {
+            let (qx, qy) = if K::RAW {
+                (L::load_quat_raw(x), L::load_quat_raw(y))
+            } else {
+                (L::load_quat_any(x), L::load_quat_any(y))
+            };
+            match k.lanes(qx, qy) {
+                Some(r) if STREAM && K::RAW => L::stream_quat_raw(r, o),
                 Some(r) if STREAM => L::stream_quat_any(r, o),
+                Some(r) if K::RAW => L::store_quat_raw(r, o),
                 Some(r) => L::store_quat_any(r, o),
                 None => scalar(x, y, t, o),
             }
