@@ -27,6 +27,9 @@ pub(crate) trait PolyReal: Real {
     /// sin r / r ≈ 1 + z·C(z), z = r², r ∈ [0, π/2]; highest degree first. Slerp's weights
     /// are ratios of it.
     const SINC: &'static [Self];
+    /// acos(1 − e)² ≈ e·G(e), e ∈ [0, 1] (slerp's θ² from e = 1 − cos θ without a square root
+    /// or branch); highest degree first. Empty: θ from `acos_unit`, then squared.
+    const ACOS_SQ: &'static [Self];
     /// π/2 split into three parts for Cody–Waite argument reduction (first parts exact in products).
     const PIO2: [Self; 3];
     /// Beyond this |argument| the vector sine hands the group to the scalar path.
@@ -46,6 +49,19 @@ impl PolyReal for f32 {
     const SIN_HALF_PI: &'static [f32] = &to_f32(sin_taylor::<6>());
     // Fitted here (weighted least squares iterated towards minimax, relative error of the
     // whole 1 + z·C(z) below 7e-9 on [0, (π/2)²]: under the f32 rounding of its evaluation).
+    // Fitted here as SINC: relative error of e·G(e) below 6e-9 on [0, 1] (Horner in f32 adds
+    // about 1.2e-7 relative to θ², i.e. 6e-8 to θ: the rounding of an f32 arc cosine).
+    const ACOS_SQ: &'static [f32] = &[
+        2.928_126_452_631_065e-3,
+        -6.613_352_435_116_431e-3,
+        1.035_378_694_767_162_4e-2,
+        -2.015_510_803_367_244_6e-3,
+        1.236_711_798_568_370_2e-2,
+        2.811_357_084_794_596_8e-2,
+        8.893_583_990_176_718e-2,
+        3.333_314_950_530_193_4e-1,
+        2.000_000_011_781_79,
+    ];
     const SINC: &'static [f32] = &[
         2.605_703_556_688_727_7e-6,
         -1.980_956_981_784_677_8e-4,
@@ -123,6 +139,8 @@ impl PolyReal for f64 {
     const SIN_HALF_PI: &'static [f64] = &SIN64_HALF_PI;
     // Taylor series of sin r / r to z¹⁰: the first omitted term is below 1e-18 at π/2.
     const SINC: &'static [f64] = &SINC64;
+    // A polynomial for f64 accuracy would need about twice the terms: θ via `acos_unit`.
+    const ACOS_SQ: &'static [f64] = &[];
 }
 
 /// A register of `N` lanes of `S`, with the arithmetic the kernels need.
@@ -603,7 +621,18 @@ fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
 /// sin r / r as a polynomial in z = r², r ∈ [0, π/2].
 #[inline(always)]
 fn sinc_half_pi<L: Lanes>(z: L) -> L {
-    z.mul_add(horner(z, L::S::SINC), L::splat(L::S::ONE))
+    let c = L::S::SINC;
+    let one = L::splat(L::S::ONE);
+    if c.len() == 4 {
+        // Estrin's scheme: the chain is 3 operations deep instead of 5 (slerp's lanes wait on
+        // latency more than on issue).
+        let k = |i: usize| L::splat(c[i]);
+        let hi = z.mul_add(k(0), k(1));
+        let lo = z.mul_add(k(2), k(3));
+        z.mul_add((z * z).mul_add(hi, lo), one)
+    } else {
+        z.mul_add(horner(z, c), one)
+    }
 }
 
 /// Slerp of one group at one t strictly inside (0, 1), with the weights written as
@@ -618,9 +647,16 @@ fn slerp_inner_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L, u: L, t2: L, u2: L) -
     // Put b on a's hemisphere (−0 is not flipped, as in the scalar code): b's weight takes
     // the sign instead of b.
     let flip = d.lt(L::splat(L::S::ZERO)).and(L::sign_bit());
-    let d = L::splat(L::S::ONE).min(d.xor(flip));
-    let theta = acos_unit(d);
-    let z = theta * theta;
+    let one = L::splat(L::S::ONE);
+    let d = one.min(d.abs());
+    let z = if L::S::ACOS_SQ.is_empty() {
+        let theta = acos_unit(d);
+        theta * theta
+    } else {
+        // 1 − d is exact for d ≥ ½ (Sterbenz), so θ² keeps its relative accuracy as θ → 0.
+        let e = one - d;
+        e * horner(e, L::S::ACOS_SQ)
+    };
     let inv = L::splat(L::S::ONE) / sinc_half_pi(z);
     let wa = (u * inv) * sinc_half_pi(u2 * z);
     let wb = (t * inv) * sinc_half_pi(t2 * z);
