@@ -401,6 +401,52 @@ macro_rules! batch_tests {
                 });
             }
 
+            /// Slerp at one t inside (0, 1) (the SIMD paths' own kernel there, which clamps the
+            /// cosine and has no near-parallel special case) on inputs off the unit sphere:
+            /// NaN and infinite components, norms 1 ± 1e-6 (cosines just above 1), zero, huge
+            /// and tiny, and equal or opposite pairs. The SIMD result must follow the scalar one,
+            /// NaN for NaN.
+            #[test]
+            fn slerp_pairs_inside_follows_scalar_off_the_unit_sphere() {
+                let mut rng = Rng(11);
+                let n = 72;
+                let a: Vec<Quaternion<T>> = (0..n)
+                    .map(|i| {
+                        let q = rng.unit_quat::<T>();
+                        match i % 8 {
+                            0 => Quaternion::from_xyzw(T::NAN, q.y, q.z, q.w),
+                            1 => Quaternion::from_xyzw(q.x, T::INFINITY, q.z, q.w),
+                            2 => q * (1.0 + 1e-6) as T,
+                            3 => q * (1.0 - 1e-6) as T,
+                            4 => Quaternion::ZERO,
+                            5 => q * (1e15 as T),
+                            6 => q * (1e-15 as T),
+                            _ => q,
+                        }
+                    })
+                    .collect();
+                let b: Vec<Quaternion<T>> = a
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &q)| match i % 3 {
+                        0 => q,
+                        1 => -q * (1.0 + 1e-6) as T,
+                        _ => rng.unit_quat::<T>(),
+                    })
+                    .collect();
+                let s = Batch::scalar();
+                for batch in backends().into_iter().map(|b| Batch::new(b).unwrap()) {
+                    for t in [0.3 as T, 0.7 as T, 1e-3 as T] {
+                        let mut want = vec![Quaternion::ZERO; n];
+                        let mut got = vec![Quaternion::ZERO; n];
+                        s.slerp_pairs(&a, &b, t, &mut want).unwrap();
+                        batch.slerp_pairs(&a, &b, t, &mut got).unwrap();
+                        let what = format!("{} slerp_pairs off the sphere t={t}", batch.backend().name());
+                        close(&flat_q(&want), &flat_q(&got), SLERP_TOL, &what);
+                    }
+                }
+            }
+
             #[test]
             fn slerp_endpoints_stay_exact_enough_and_nlerp_rescues_tiny_norms() {
                 for b in backends() {

@@ -1105,9 +1105,10 @@ mod tests {
     }
 
     /// Outputs over 16 MB take the streaming-store path (after a scalar head that aligns the
-    /// output). The kernel tables are called directly, so the `rayon` split (which would cut the
-    /// output into small pieces) does not hide the path. Starts 1 and 2 elements into the
-    /// buffers make the head non-empty.
+    /// output to 32 bytes on AVX2, 16 on SSE2). The kernel tables are called directly, so the
+    /// `rayon` split (which would cut the output into small pieces) does not hide the path.
+    /// Starts 1 to 8 elements into the buffers give every head length (0 to 7 elements for
+    /// vectors and matrices, whose sizes are 4 mod 8 bytes).
     #[test]
     fn large_outputs_with_streaming_stores_match_scalar() {
         let n = lanes::STREAM_MIN_BYTES / core::mem::size_of::<Vec3>() + 9;
@@ -1117,16 +1118,16 @@ mod tests {
             ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
         };
         let q: Vec<Quat> =
-            (0..n + 2).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+            (0..n + 8).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
         let r: Vec<Quat> =
-            (0..n + 2).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
-        let v: Vec<Vec3> = (0..n + 2).map(|_| Vec3::new(next(), next(), next()) * 10.0).collect();
+            (0..n + 8).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+        let v: Vec<Vec3> = (0..n + 8).map(|_| Vec3::new(next(), next(), next()) * 10.0).collect();
         let close_v = |a: &[Vec3], b: &[Vec3]| a.iter().zip(b).all(|(x, y)| x.abs_diff_eq(*y, 2e-5));
         let close_q = |a: &[Quat], b: &[Quat], e: f32| a.iter().zip(b).all(|(x, y)| x.abs_diff_eq(*y, e));
         let reference = f32::kernels(Backend::Scalar);
         for b in Backend::ALL.into_iter().filter(|b| b.is_available() && *b != Backend::Scalar) {
             let k = f32::kernels(b);
-            for off in [1usize, 2] {
+            for off in 1usize..=8 {
                 let (qs, rs, vs) = (&q[off..n + off], &r[off..n + off], &v[off..n + off]);
                 let mut want = vec![Vec3::ZERO; n];
                 let mut got = vec![Vec3::ZERO; n + off];
