@@ -722,6 +722,8 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
 }
 
 type Q<L> = Quaternion<<L as Lanes>::S>;
+/// A scalar pair kernel at one `t` (the groups the lanes decline, heads and tails).
+type PairsScalar<L> = fn(&[Q<L>], &[Q<L>], <L as Lanes>::S, &mut [Q<L>]);
 
 /// The lane kernel of a pair interpolation at one `t`, with its per-call constants. (A trait
 /// with `#[inline(always)]` rather than a closure: closures are separate functions without
@@ -779,7 +781,7 @@ impl<L: Lanes> OneT<L> for SlerpFast<L> {
 #[inline(always)]
 fn pairs_one_t<L: Lanes, K: OneT<L>>(
     k: K,
-    scalar: fn(&[Q<L>], &[Q<L>], L::S, &mut [Q<L>]),
+    scalar: PairsScalar<L>,
     a: &[Q<L>],
     b: &[Q<L>],
     t: L::S,
@@ -788,7 +790,7 @@ fn pairs_one_t<L: Lanes, K: OneT<L>>(
     #[inline(always)]
     fn body<L: Lanes, K: OneT<L>, const STREAM: bool>(
         k: K,
-        scalar: fn(&[Q<L>], &[Q<L>], L::S, &mut [Q<L>]),
+        scalar: PairsScalar<L>,
         a: &[Q<L>],
         b: &[Q<L>],
         t: L::S,
