@@ -655,11 +655,16 @@ fn slerp_inner_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L, u: L, t2: L, u2: L) -
     } else {
         // 1 − d is exact for d ≥ ½ (Sterbenz), so θ² keeps its relative accuracy as θ → 0.
         let e = one - d;
-        e * horner(e, L::S::ACOS_SQ)
+        // The five high coefficients in parallel with the four low ones (Horner each), joined
+        // by e⁴: 5 dependent operations instead of 8 (slerp's lanes wait on latency).
+        let (hi, lo) = L::S::ACOS_SQ.split_at(5);
+        let e2 = e * e;
+        e * (e2 * e2).mul_add(horner(e, hi), horner(e, lo))
     };
+    // The numerators wait on z only, so just one product follows the division.
     let inv = L::splat(L::S::ONE) / sinc_half_pi(z);
-    let wa = (u * inv) * sinc_half_pi(u2 * z);
-    let wb = (t * inv) * sinc_half_pi(t2 * z);
+    let wa = (u * sinc_half_pi(u2 * z)) * inv;
+    let wb = (t * sinc_half_pi(t2 * z)) * inv;
     L::raw_combine(a, wa, b, wb.xor(flip))
 }
 
