@@ -2,7 +2,8 @@
 //!
 //! Every function takes the users' layout (slices of [`Vector3`], [`Quaternion`],
 //! [`Matrix3`], or flat `&[f32]`/`&[f64]` in xyz / xyzw order through [`vec3s_from_flat`] and
-//! [`quats_from_flat`]); the SIMD kernels transpose to structure-of-arrays in registers.
+//! [`quats_from_flat`]); the SIMD kernels transpose to structure-of-arrays in registers (the
+//! AVX2 f32 slerp at one `t` only needs per-quaternion weights, so it keeps the stored order).
 //!
 //! Backends ([`Backend`]): on x86-64, AVX2 + FMA when the CPU has them (detected at run time),
 //! SSE2 otherwise; elsewhere the scalar path, which is also the reference every SIMD path is
@@ -11,7 +12,8 @@
 //! across threads. Outputs of 16 MB or more of the f32 SIMD paths of `rotate_vectors_into`,
 //! `rotate_each`, `mul_pairs`, the pair interpolations with one `t`, and `quats_to_mat3` are
 //! written with streaming (cache-bypassing) stores, also when the `rayon` split cuts them
-//! into smaller pieces.
+//! into smaller pieces (on AVX2 whole 32-byte stores, after a scalar head of up to 7 elements
+//! that aligns the rest to 32 bytes).
 //!
 //! Kernels: rotate vectors by one quaternion ([`rotate_vectors`], [`rotate_vectors_into`]) or
 //! each by its own ([`rotate_each`]); products of pairs ([`mul_pairs`]); slerp, nlerp and fast
@@ -22,8 +24,9 @@
 //!
 //! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
 //! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
-//! slerp uses polynomial sine / arc-cosine and agrees within 2e-6 (f32) and 1e-14 (f64)
-//! per component; fast slerp within 1e-6 (f32) / 1e-14 (f64); nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
+//! slerp uses polynomial sine / arc-cosine (at one `t` inside (0, 1): weights
+//! t·S(t²θ²)/S(θ²) with S(z) = sin √z / √z, and for f32 θ² from a polynomial in 1 − cos θ) and
+//! agrees within 2e-6 (f32) and 1e-14 (f64) per component; fast slerp within 1e-6 (f32) / 1e-14 (f64); nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
 //! does not cover (huge interpolation parameters, norms that need rescaling) are computed by the
 //! scalar path.
 //!
