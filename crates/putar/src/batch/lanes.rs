@@ -24,6 +24,12 @@ pub(crate) trait PolyReal: Real {
     /// sin r ≈ r + r·z·S(z), z = r², on the wider |r| ≤ π/2 (no argument reduction needed
     /// for slerp's angles); highest degree first.
     const SIN_HALF_PI: &'static [Self];
+    /// sin r / r ≈ 1 + z·C(z), z = r², r ∈ [0, π/2]; highest degree first. Slerp's weights
+    /// are ratios of it.
+    const SINC: &'static [Self];
+    /// acos(1 − e)² ≈ e·G(e), e ∈ [0, 1] (slerp's θ² from e = 1 − cos θ without a square root
+    /// or branch); highest degree first. Empty: θ from `acos_unit`, then squared.
+    const ACOS_SQ: &'static [Self];
     /// π/2 split into three parts for Cody–Waite argument reduction (first parts exact in products).
     const PIO2: [Self; 3];
     /// Beyond this |argument| the vector sine hands the group to the scalar path.
@@ -41,6 +47,27 @@ impl PolyReal for f32 {
     const SIN_LIMIT: f32 = 8192.0;
     // Taylor series to r¹³: the first omitted term is below 7e-10 at π/2.
     const SIN_HALF_PI: &'static [f32] = &to_f32(sin_taylor::<6>());
+    // Fitted here (weighted least squares iterated towards minimax, relative error of the
+    // whole 1 + z·C(z) below 7e-9 on [0, (π/2)²]: under the f32 rounding of its evaluation).
+    // Fitted here as SINC: relative error of e·G(e) below 6e-9 on [0, 1] (Horner in f32 adds
+    // about 1.2e-7 relative to θ², i.e. 6e-8 to θ: the rounding of an f32 arc cosine).
+    const ACOS_SQ: &'static [f32] = &[
+        2.928_126_452_631_065e-3,
+        -6.613_352_435_116_431e-3,
+        1.035_378_694_767_162_4e-2,
+        -2.015_510_803_367_244_6e-3,
+        1.236_711_798_568_370_2e-2,
+        2.811_357_084_794_596_8e-2,
+        8.893_583_990_176_718e-2,
+        3.333_314_950_530_193_4e-1,
+        2.000_000_011_781_79,
+    ];
+    const SINC: &'static [f32] = &[
+        2.605_703_556_688_727_7e-6,
+        -1.980_956_981_784_677_8e-4,
+        8.333_065_821_274_514e-3,
+        -1.666_665_953_504_415_7e-1,
+    ];
 }
 
 const fn to_f32<const N: usize>(a: [f64; N]) -> [f32; N] {
@@ -98,6 +125,7 @@ const SIN64: [f64; 8] = sin_taylor::<8>();
 const COS64: [f64; 8] = cos_taylor::<8>();
 const ASIN64: [f64; 26] = asin_taylor::<26>();
 const SIN64_HALF_PI: [f64; 11] = sin_taylor::<11>();
+const SINC64: [f64; 10] = sin_taylor::<10>();
 
 impl PolyReal for f64 {
     // Taylor series: on |r| ≤ π/4 the first omitted terms are below 1e-19; the arc-sine series
@@ -109,6 +137,10 @@ impl PolyReal for f64 {
     const SIN_LIMIT: f64 = 1.0e6;
     // Taylor series to r²³: the first omitted term is below 6e-21 at π/2.
     const SIN_HALF_PI: &'static [f64] = &SIN64_HALF_PI;
+    // Taylor series of sin r / r to z¹⁰: the first omitted term is below 1e-18 at π/2.
+    const SINC: &'static [f64] = &SINC64;
+    // A polynomial for f64 accuracy would need about twice the terms: θ via `acos_unit`.
+    const ACOS_SQ: &'static [f64] = &[];
 }
 
 /// A register of `N` lanes of `S`, with the arithmetic the kernels need.
@@ -134,6 +166,12 @@ pub(crate) trait Lanes:
     }
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
+    /// Lane-wise minimum; where either lane is NaN the lane of `o` (as `minps`), so
+    /// `one.min(x)` keeps a NaN `x`.
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        Self::select(self.lt(o), self, o)
+    }
     /// Lane masks are registers with all bits set (true) or clear (false).
     fn lt(self, o: Self) -> Self;
     fn le(self, o: Self) -> Self;
@@ -161,15 +199,18 @@ pub(crate) trait Lanes:
     fn has_stream() -> bool {
         false
     }
-    /// As `store_vec3` with streaming stores; `out` starts on a 16-byte boundary.
+    /// The alignment (bytes) the `stream_*` stores need at the start of their output: 16, or
+    /// 32 for backends whose streaming stores are whole 256-bit registers.
+    const STREAM_ALIGN: usize = 16;
+    /// As `store_vec3` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     fn stream_vec3(r: [Self; 3], out: &mut [Vector3<Self::S>]) {
         Self::store_vec3(r, out)
     }
-    /// As `store_quat` with streaming stores; `out` starts on a 16-byte boundary.
+    /// As `store_quat` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::store_quat(r, out)
     }
-    /// As `store_mat3` with streaming stores; `out` starts on a 16-byte boundary.
+    /// As `store_mat3` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]) {
         Self::store_mat3(r, out)
     }
@@ -197,10 +238,39 @@ pub(crate) trait Lanes:
     fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::store_quat(r, out)
     }
-    /// As `store_quat_any` with streaming stores; `out` starts on a 16-byte boundary.
+    /// As `store_quat_any` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
     #[inline(always)]
     fn stream_quat_any(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
         Self::stream_quat(r, out)
+    }
+    /// `N` quaternions as they lie in memory, in registers of the backend's choosing (the
+    /// "pair-weight" layout): for kernels that only weight and add whole quaternions, which
+    /// need no transpose. By default the layout is `load_quat_any`'s x, y, z, w registers.
+    #[inline(always)]
+    fn load_quat_raw(q: &[Quaternion<Self::S>]) -> [Self; 4] {
+        Self::load_quat_any(q)
+    }
+    /// The `N` dot products of two groups in the raw layout, one per lane, in the lane order
+    /// `raw_combine` takes its weights in.
+    #[inline(always)]
+    fn raw_dot(a: [Self; 4], b: [Self; 4]) -> Self {
+        dot4(a, b)
+    }
+    /// `a · wa + b · wb` per quaternion (one weight per lane, in `raw_dot`'s order), in the raw
+    /// layout.
+    #[inline(always)]
+    fn raw_combine(a: [Self; 4], wa: Self, b: [Self; 4], wb: Self) -> [Self; 4] {
+        core::array::from_fn(|k| a[k].mul_add(wa, b[k] * wb))
+    }
+    /// Stores a group in the raw layout.
+    #[inline(always)]
+    fn store_quat_raw(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::store_quat_any(r, out)
+    }
+    /// As `store_quat_raw` with streaming stores; `out` starts on a `STREAM_ALIGN` boundary.
+    #[inline(always)]
+    fn stream_quat_raw(r: [Self; 4], out: &mut [Quaternion<Self::S>]) {
+        Self::stream_quat_any(r, out)
     }
     /// `N` matrices as nine registers in memory order (column-major: m00, m10, m20, m01, …).
     fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
@@ -330,7 +400,8 @@ fn prefetch_ahead<L: Lanes, E>(group: &[E]) {
 }
 
 /// For a large output: how many leading elements to write with the scalar path so that the
-/// rest starts on a 16-byte boundary (`None`: use ordinary stores).
+/// rest starts on a `L::STREAM_ALIGN` boundary (`None`: use ordinary stores, also when no
+/// head of fewer than `N` elements reaches the boundary).
 #[inline(always)]
 fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
     let size = core::mem::size_of::<E>();
@@ -339,7 +410,9 @@ fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
         return None;
     }
     let addr = out.as_ptr() as usize;
-    (0..4).find(|k| (addr + k * size) % 16 == 0)
+    // Groups of N elements are whole multiples of the alignment (N·size: 96, 128 or 288 bytes
+    // for 8 f32 vectors, quaternions, matrices), so an aligned start keeps every group aligned.
+    (0..L::N).find(|k| (addr + k * size) % L::STREAM_ALIGN == 0)
 }
 
 /// Runs a kernel over `(inputs, out)`, splitting off an unaligned head for streaming stores
@@ -545,6 +618,56 @@ fn slerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     ])
 }
 
+/// sin r / r as a polynomial in z = r², r ∈ [0, π/2].
+#[inline(always)]
+fn sinc_half_pi<L: Lanes>(z: L) -> L {
+    let c = L::S::SINC;
+    let one = L::splat(L::S::ONE);
+    if c.len() == 4 {
+        // Estrin's scheme: the chain is 3 operations deep instead of 5 (slerp's lanes wait on
+        // latency more than on issue).
+        let k = |i: usize| L::splat(c[i]);
+        let hi = z.mul_add(k(0), k(1));
+        let lo = z.mul_add(k(2), k(3));
+        z.mul_add((z * z).mul_add(hi, lo), one)
+    } else {
+        z.mul_add(horner(z, c), one)
+    }
+}
+
+/// Slerp of one group at one t strictly inside (0, 1), with the weights written as
+/// sin(tθ)/sin θ = t · S(t²θ²) / S(θ²), S(z) = sin √z / √z: no 0/0 as θ → 0 (S(0) = 1 gives
+/// the chord weights 1 − t, t exactly, so no special case for d ≈ 1), no sin θ from a second
+/// square root, and a divisor S(θ²) ∈ [2/π, 1]. d is clamped to 1 (rounding of unit inputs),
+/// keeping NaN.
+#[inline(always)]
+fn slerp_inner_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L, u: L, t2: L, u2: L) -> [L; 4] {
+    // a and b in the raw layout: only the dot products and the weights are per lane.
+    let d = L::raw_dot(a, b);
+    // Put b on a's hemisphere (−0 is not flipped, as in the scalar code): b's weight takes
+    // the sign instead of b.
+    let flip = d.lt(L::splat(L::S::ZERO)).and(L::sign_bit());
+    let one = L::splat(L::S::ONE);
+    let d = one.min(d.abs());
+    let z = if L::S::ACOS_SQ.is_empty() {
+        let theta = acos_unit(d);
+        theta * theta
+    } else {
+        // 1 − d is exact for d ≥ ½ (Sterbenz), so θ² keeps its relative accuracy as θ → 0.
+        let e = one - d;
+        // The five high coefficients in parallel with the four low ones (Horner each), joined
+        // by e⁴: 5 dependent operations instead of 8 (slerp's lanes wait on latency).
+        let (hi, lo) = L::S::ACOS_SQ.split_at(5);
+        let e2 = e * e;
+        e * (e2 * e2).mul_add(horner(e, hi), horner(e, lo))
+    };
+    // The numerators wait on z only, so just one product follows the division.
+    let inv = L::splat(L::S::ONE) / sinc_half_pi(z);
+    let wa = (u * sinc_half_pi(u2 * z)) * inv;
+    let wb = (t * sinc_half_pi(t2 * z)) * inv;
+    L::raw_combine(a, wa, b, wb.xor(flip))
+}
+
 /// Nlerp of one group; `None` when a lane's norm needs the rescaling scalar path.
 #[inline(always)]
 fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
@@ -603,90 +726,172 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
 }
 
-macro_rules! pairs_kernel {
-    ($name:ident, $each:ident, $lanes:ident, $scalar:ident, $scalar_each:ident) => {
-        #[inline(always)]
-        pub(crate) fn $name<L: Lanes>(
-            a: &[Quaternion<L::S>],
-            b: &[Quaternion<L::S>],
-            t: L::S,
-            out: &mut [Quaternion<L::S>],
-        ) {
-            #[inline(always)]
-            fn body<L: Lanes, const STREAM: bool>(
-                t: L::S,
-                a: &[Quaternion<L::S>],
-                b: &[Quaternion<L::S>],
-                out: &mut [Quaternion<L::S>],
-            ) {
-                let tv = L::splat(t);
-                let mut ca = a.chunks_exact(L::N);
-                let mut cb = b.chunks_exact(L::N);
-                let mut co = out.chunks_exact_mut(L::N);
-                for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
-                    if STREAM {
-                        prefetch_ahead::<L, _>(x);
-                        prefetch_ahead::<L, _>(y);
-                    }
-                    // One t for all lanes, so any lane order of the quaternions will do.
-                    match $lanes(L::load_quat_any(x), L::load_quat_any(y), tv) {
-                        Some(r) if STREAM => L::stream_quat_any(r, o),
-                        Some(r) => L::store_quat_any(r, o),
-                        None => scalar::$scalar(x, y, t, o),
-                    }
-                }
-                scalar::$scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
-            }
-            let body_t = |a: &[Quaternion<L::S>], b: &[Quaternion<L::S>], o: &mut [Quaternion<L::S>]| {
-                body::<L, true>(t, a, b, o)
-            };
-            let body_f = |a: &[Quaternion<L::S>], b: &[Quaternion<L::S>], o: &mut [Quaternion<L::S>]| {
-                body::<L, false>(t, a, b, o)
-            };
-            match stream_head::<L, _>(out) {
-                Some(h) => {
-                    let (head, tail) = out.split_at_mut(h);
-                    let (a0, a1) = a.split_at(h.min(a.len()));
-                    let (b0, b1) = b.split_at(h.min(b.len()));
-                    scalar::$scalar(a0, b0, t, head);
-                    body_t(a1, b1, tail);
-                    L::fence();
-                }
-                None => body_f(a, b, out),
-            }
-        }
+type Q<L> = Quaternion<<L as Lanes>::S>;
+/// A scalar pair kernel at one `t` (the groups the lanes decline, heads and tails).
+type PairsScalar<L> = fn(&[Q<L>], &[Q<L>], <L as Lanes>::S, &mut [Q<L>]);
 
-        #[inline(always)]
-        pub(crate) fn $each<L: Lanes>(
-            a: &[Quaternion<L::S>],
-            b: &[Quaternion<L::S>],
-            t: &[L::S],
-            out: &mut [Quaternion<L::S>],
-        ) {
-            let mut ca = a.chunks_exact(L::N);
-            let mut cb = b.chunks_exact(L::N);
-            let mut ct = t.chunks_exact(L::N);
-            let mut co = out.chunks_exact_mut(L::N);
-            for (((x, y), tt), o) in (&mut ca).zip(&mut cb).zip(&mut ct).zip(&mut co) {
-                match $lanes(L::load_quat(x), L::load_quat(y), L::load(tt)) {
-                    Some(r) => L::store_quat(r, o),
-                    None => scalar::$scalar_each(x, y, tt, o),
-                }
-            }
-            scalar::$scalar_each(ca.remainder(), cb.remainder(), ct.remainder(), co.into_remainder());
-        }
-    };
+/// The lane kernel of a pair interpolation at one `t`, with its per-call constants. (A trait
+/// with `#[inline(always)]` rather than a closure: closures are separate functions without
+/// the entry point's target features, and their intrinsics would not inline.)
+trait OneT<L: Lanes>: Copy {
+    /// True when `lanes` takes and returns the raw layout (`load_quat_raw`), false for x, y,
+    /// z, w registers (`load_quat_any`).
+    const RAW: bool = false;
+    /// Interpolates a group; `None` sends it to the scalar path.
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]>;
 }
 
-pairs_kernel!(slerp_pairs, slerp_pairs_each, slerp_lanes, slerp_pairs, slerp_pairs_each);
-pairs_kernel!(nlerp_pairs, nlerp_pairs_each, nlerp_lanes, nlerp_pairs, nlerp_pairs_each);
-pairs_kernel!(
-    slerp_fast_pairs,
-    slerp_fast_pairs_each,
-    slerp_fast_lanes,
-    slerp_fast_pairs,
-    slerp_fast_pairs_each
-);
+/// Slerp strictly inside (0, 1): t, 1 − t and their squares.
+#[derive(Clone, Copy)]
+struct SlerpInner<L>(L, L, L, L);
+impl<L: Lanes> OneT<L> for SlerpInner<L> {
+    const RAW: bool = true;
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        Some(slerp_inner_lanes(a, b, self.0, self.1, self.2, self.3))
+    }
+}
+
+/// Slerp at any t (the ends exactly, extrapolation, NaN).
+#[derive(Clone, Copy)]
+struct SlerpAny<L>(L);
+impl<L: Lanes> OneT<L> for SlerpAny<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        slerp_lanes(a, b, self.0)
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Nlerp<L>(L);
+impl<L: Lanes> OneT<L> for Nlerp<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        nlerp_lanes(a, b, self.0)
+    }
+}
+
+#[derive(Clone, Copy)]
+struct SlerpFast<L>(L);
+impl<L: Lanes> OneT<L> for SlerpFast<L> {
+    #[inline(always)]
+    fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
+        slerp_fast_lanes(a, b, self.0)
+    }
+}
+
+/// A pair interpolation at one `t` over whole slices: `k` interpolates the groups (the choice
+/// of kernel made once per call, so the loop holds no dispatch); groups it declines go to
+/// `scalar(a, b, t, out)`, which also takes the tail and, for streaming outputs, the head.
+#[inline(always)]
+fn pairs_one_t<L: Lanes, K: OneT<L>>(
+    k: K,
+    scalar: PairsScalar<L>,
+    a: &[Q<L>],
+    b: &[Q<L>],
+    t: L::S,
+    out: &mut [Q<L>],
+) {
+    #[inline(always)]
+    fn body<L: Lanes, K: OneT<L>, const STREAM: bool>(
+        k: K,
+        scalar: PairsScalar<L>,
+        a: &[Q<L>],
+        b: &[Q<L>],
+        t: L::S,
+        out: &mut [Q<L>],
+    ) {
+        let mut ca = a.chunks_exact(L::N);
+        let mut cb = b.chunks_exact(L::N);
+        let mut co = out.chunks_exact_mut(L::N);
+        for ((x, y), o) in (&mut ca).zip(&mut cb).zip(&mut co) {
+            if STREAM {
+                prefetch_ahead::<L, _>(x);
+                prefetch_ahead::<L, _>(y);
+            }
+            // One t for all lanes, so any lane order of the quaternions will do.
+            let (qx, qy) = if K::RAW {
+                (L::load_quat_raw(x), L::load_quat_raw(y))
+            } else {
+                (L::load_quat_any(x), L::load_quat_any(y))
+            };
+            match k.lanes(qx, qy) {
+                Some(r) if STREAM && K::RAW => L::stream_quat_raw(r, o),
+                Some(r) if STREAM => L::stream_quat_any(r, o),
+                Some(r) if K::RAW => L::store_quat_raw(r, o),
+                Some(r) => L::store_quat_any(r, o),
+                None => scalar(x, y, t, o),
+            }
+        }
+        scalar(ca.remainder(), cb.remainder(), t, co.into_remainder());
+    }
+    match stream_head::<L, _>(out) {
+        Some(h) => {
+            let (head, tail) = out.split_at_mut(h);
+            let (a0, a1) = a.split_at(h.min(a.len()));
+            let (b0, b1) = b.split_at(h.min(b.len()));
+            scalar(a0, b0, t, head);
+            body::<L, K, true>(k, scalar, a1, b1, t, tail);
+            L::fence();
+        }
+        None => body::<L, K, false>(k, scalar, a, b, t, out),
+    }
+}
+
+/// Runs a lane kernel `$lanes(a, b, t)` with one `t` per element over whole groups; the
+/// groups it declines and the tail go to `$scalar` (a per-element-`t` scalar kernel).
+macro_rules! pairs_each_t {
+    ($lanes:ident, $scalar:path, $a:expr, $b:expr, $t:expr, $out:expr) => {{
+        let mut ca = $a.chunks_exact(L::N);
+        let mut cb = $b.chunks_exact(L::N);
+        let mut ct = $t.chunks_exact(L::N);
+        let mut co = $out.chunks_exact_mut(L::N);
+        for (((x, y), tt), o) in (&mut ca).zip(&mut cb).zip(&mut ct).zip(&mut co) {
+            match $lanes(L::load_quat(x), L::load_quat(y), L::load(tt)) {
+                Some(r) => L::store_quat(r, o),
+                None => $scalar(x, y, tt, o),
+            }
+        }
+        $scalar(ca.remainder(), cb.remainder(), ct.remainder(), co.into_remainder());
+    }};
+}
+
+#[inline(always)]
+pub(crate) fn slerp_pairs<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: L::S, out: &mut [Q<L>]) {
+    let s = scalar::slerp_pairs::<L::S>;
+    if L::S::ZERO < t && t < L::S::ONE {
+        let u = L::S::ONE - t;
+        let k = SlerpInner(L::splat(t), L::splat(u), L::splat(t * t), L::splat(u * u));
+        pairs_one_t(k, s, a, b, t, out)
+    } else {
+        pairs_one_t(SlerpAny(L::splat(t)), s, a, b, t, out)
+    }
+}
+
+#[inline(always)]
+pub(crate) fn slerp_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S], out: &mut [Q<L>]) {
+    pairs_each_t!(slerp_lanes, scalar::slerp_pairs_each, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn nlerp_pairs<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: L::S, out: &mut [Q<L>]) {
+    pairs_one_t(Nlerp(L::splat(t)), scalar::nlerp_pairs::<L::S>, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn nlerp_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S], out: &mut [Q<L>]) {
+    pairs_each_t!(nlerp_lanes, scalar::nlerp_pairs_each, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn slerp_fast_pairs<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: L::S, out: &mut [Q<L>]) {
+    pairs_one_t(SlerpFast(L::splat(t)), scalar::slerp_fast_pairs::<L::S>, a, b, t, out)
+}
+
+#[inline(always)]
+pub(crate) fn slerp_fast_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S], out: &mut [Q<L>]) {
+    pairs_each_t!(slerp_fast_lanes, scalar::slerp_fast_pairs_each, a, b, t, out)
+}
 
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
@@ -773,4 +978,47 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
         L::store_quat([pick(a, h, d, e), pick(b, d, h, f), pick(c, e, f, h), pick(h, a, b, c)], o);
     }
     scalar::from_mat3(cm.remainder(), co.into_remainder());
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use alloc::vec;
+
+    /// The streaming head makes the rest of a large output start on the backend's streaming
+    /// alignment, is shorter than a group, and is `None` for small outputs. (Only constants of
+    /// the register types are used, so this runs on any x86-64 CPU.)
+    fn check_head<L: Lanes<S = f32>>() {
+        let n = STREAM_MIN_BYTES / core::mem::size_of::<Matrix3<f32>>() + 16;
+        let m = vec![Matrix3::<f32>::ZERO; n];
+        let v = vec![Vector3::<f32>::ZERO; n * 3];
+        let q = vec![Quaternion::<f32>::ZERO; n * 3];
+        let mut heads = [false; 8];
+        for off in 0..16 {
+            let h = stream_head::<L, _>(&m[off..]).expect("large output streams");
+            assert!(h < L::N);
+            assert_eq!((m[off..].as_ptr() as usize + h * 36) % L::STREAM_ALIGN, 0);
+            heads[h] = true;
+            let h = stream_head::<L, _>(&v[off..]).expect("large output streams");
+            assert!(h < L::N);
+            assert_eq!((v[off..].as_ptr() as usize + h * 12) % L::STREAM_ALIGN, 0);
+            // A 16-byte aligned quaternion buffer always has a head; the allocator's alignment
+            // for it is at least 16 here.
+            if q.as_ptr() as usize % 16 == 0 {
+                let h = stream_head::<L, _>(&q[off..]).expect("large output streams");
+                assert!(h < L::N);
+                assert_eq!((q[off..].as_ptr() as usize + h * 16) % L::STREAM_ALIGN, 0);
+            }
+        }
+        // 16 consecutive starts of a 36-byte element reach every head length below N.
+        assert!(heads[..L::N].iter().all(|&x| x));
+        assert!(stream_head::<L, _>(&m[..1000]).is_none());
+    }
+
+    #[test]
+    fn streaming_heads_align_the_rest() {
+        check_head::<super::super::sse2::F32x4>();
+        check_head::<super::super::avx2::F32x8>();
+        assert_eq!(<super::super::avx2::F32x8 as Lanes>::STREAM_ALIGN, 32);
+    }
 }

@@ -2,7 +2,8 @@
 //!
 //! Every function takes the users' layout (slices of [`Vector3`], [`Quaternion`],
 //! [`Matrix3`], or flat `&[f32]`/`&[f64]` in xyz / xyzw order through [`vec3s_from_flat`] and
-//! [`quats_from_flat`]); the SIMD kernels transpose to structure-of-arrays in registers.
+//! [`quats_from_flat`]); the SIMD kernels transpose to structure-of-arrays in registers (the
+//! AVX2 f32 slerp at one `t` only needs per-quaternion weights, so it keeps the stored order).
 //!
 //! Backends ([`Backend`]): on x86-64, AVX2 + FMA when the CPU has them (detected at run time),
 //! SSE2 otherwise; elsewhere the scalar path, which is also the reference every SIMD path is
@@ -11,7 +12,8 @@
 //! across threads. Outputs of 16 MB or more of the f32 SIMD paths of `rotate_vectors_into`,
 //! `rotate_each`, `mul_pairs`, the pair interpolations with one `t`, and `quats_to_mat3` are
 //! written with streaming (cache-bypassing) stores, also when the `rayon` split cuts them
-//! into smaller pieces.
+//! into smaller pieces (on AVX2 whole 32-byte stores, after a scalar head of up to 7 elements
+//! that aligns the rest to 32 bytes).
 //!
 //! Kernels: rotate vectors by one quaternion ([`rotate_vectors`], [`rotate_vectors_into`]) or
 //! each by its own ([`rotate_each`]); products of pairs ([`mul_pairs`]); slerp, nlerp and fast
@@ -22,8 +24,9 @@
 //!
 //! Accuracy against the scalar path (tested on random and adversarial inputs): rotations,
 //! products and matrix conversions agree within a few ulp (the SIMD paths fuse multiply-adds);
-//! slerp uses polynomial sine / arc-cosine and agrees within 2e-6 (f32) and 1e-14 (f64)
-//! per component; fast slerp within 1e-6 (f32) / 1e-14 (f64); nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
+//! slerp uses polynomial sine / arc-cosine (at one `t` inside (0, 1): weights
+//! t·S(t²θ²)/S(θ²) with S(z) = sin √z / √z, and for f32 θ² from a polynomial in 1 − cos θ) and
+//! agrees within 2e-6 (f32) and 1e-14 (f64) per component; fast slerp within 1e-6 (f32) / 1e-14 (f64); nlerp within 2e-7 (f32) and 1e-15 (f64). Groups with inputs the vector code
 //! does not cover (huge interpolation parameters, norms that need rescaling) are computed by the
 //! scalar path.
 //!
@@ -1108,9 +1111,10 @@ mod tests {
     }
 
     /// Outputs over 16 MB take the streaming-store path (after a scalar head that aligns the
-    /// output). The kernel tables are called directly, so the `rayon` split (which would cut the
-    /// output into small pieces) does not hide the path. Starts 1 and 2 elements into the
-    /// buffers make the head non-empty.
+    /// output to 32 bytes on AVX2, 16 on SSE2). The kernel tables are called directly, so the
+    /// `rayon` split (which would cut the output into small pieces) does not hide the path.
+    /// Starts 1 to 8 elements into the buffers give every head length (0 to 7 elements for
+    /// vectors and matrices, whose sizes are 4 mod 8 bytes).
     #[test]
     fn large_outputs_with_streaming_stores_match_scalar() {
         let n = lanes::STREAM_MIN_BYTES / core::mem::size_of::<Vec3>() + 9;
@@ -1120,16 +1124,16 @@ mod tests {
             ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
         };
         let q: Vec<Quat> =
-            (0..n + 2).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+            (0..n + 8).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
         let r: Vec<Quat> =
-            (0..n + 2).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
-        let v: Vec<Vec3> = (0..n + 2).map(|_| Vec3::new(next(), next(), next()) * 10.0).collect();
+            (0..n + 8).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+        let v: Vec<Vec3> = (0..n + 8).map(|_| Vec3::new(next(), next(), next()) * 10.0).collect();
         let close_v = |a: &[Vec3], b: &[Vec3]| a.iter().zip(b).all(|(x, y)| x.abs_diff_eq(*y, 2e-5));
         let close_q = |a: &[Quat], b: &[Quat], e: f32| a.iter().zip(b).all(|(x, y)| x.abs_diff_eq(*y, e));
         let reference = f32::kernels(Backend::Scalar);
         for b in Backend::ALL.into_iter().filter(|b| b.is_available() && *b != Backend::Scalar) {
             let k = f32::kernels(b);
-            for off in [1usize, 2] {
+            for off in 1usize..=8 {
                 let (qs, rs, vs) = (&q[off..n + off], &r[off..n + off], &v[off..n + off]);
                 let mut want = vec![Vec3::ZERO; n];
                 let mut got = vec![Vec3::ZERO; n + off];
