@@ -48,10 +48,17 @@ impl<T: Real> Quaternion<T> {
 
     /// The unit quaternion of a rotation matrix (the paper's `MatToQuat`, corrected).
     ///
-    /// Shepperd's method: branch on the largest of the trace and the three diagonal entries, so
-    /// the square root is always taken of a number ≥ 1 and 180° rotations (trace −1) are exact.
+    /// Each of the four formulas takes a square root of 4q², one per component. The case is
+    /// chosen by two sign tests (Day's method): m22 < 0 ⇒ x or y (by m00 > m11), else z or w
+    /// (by m00 + m11 < 0). Each branch guarantees 4q² ≥ 1 for its component, for any matrix,
+    /// the same conditioning as Shepperd's arg-max of the trace and diagonal, so 180° rotations
+    /// (trace −1) are exact; but it needs two well-predicted branches instead of up to five.
     /// The paper's code computes w in the non-trace branches as `(m[i][k] − m[k][i]) * s`; the
     /// right term is `(m[j][k] − m[k][j]) * s` (erratum 4).
+    ///
+    /// Sign: the root-taken component is ≥ 0 (w when m22 ≥ 0 and m00 + m11 ≥ 0, so e.g. every
+    /// rotation of at most 90° has w > 0); q and −q are the same rotation, and
+    /// [`Quaternion::canonical`] picks w ≥ 0. The batch kernels choose the same case per element.
     ///
     /// Precondition: `m` is a rotation matrix (orthonormal, det +1). For unchecked input use
     /// [`Quaternion::try_from_mat3`] or [`Quaternion::from_mat3_nearest`].
@@ -67,23 +74,26 @@ impl<T: Real> Quaternion<T> {
         let (m00, m10, m20) = (m.x_axis.x, m.x_axis.y, m.x_axis.z);
         let (m01, m11, m21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
         let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
-        let trace = m00 + m11 + m22;
-        if trace >= m00 && trace >= m11 && trace >= m22 {
-            let r = (T::ONE + trace).sqrt();
-            let s = T::HALF / r;
-            Self::from_xyzw((m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s, r * T::HALF)
-        } else if m00 >= m11 && m00 >= m22 {
-            let r = (T::ONE + m00 - m11 - m22).sqrt();
-            let s = T::HALF / r;
-            Self::from_xyzw(r * T::HALF, (m01 + m10) * s, (m02 + m20) * s, (m21 - m12) * s)
-        } else if m11 >= m22 {
-            let r = (T::ONE - m00 + m11 - m22).sqrt();
-            let s = T::HALF / r;
-            Self::from_xyzw((m01 + m10) * s, r * T::HALF, (m12 + m21) * s, (m02 - m20) * s)
-        } else {
+        // 4x² = 1 + m00 − m11 − m22 etc.: with m22 < 0, whichever of m00, m11 is larger makes
+        // its own 4q² ≥ 1; with m22 ≥ 0, m00 + m11 < 0 makes 4z² > 1 and otherwise 4w² ≥ 1.
+        if m22 < T::ZERO {
+            if m11 < m00 {
+                let r = (T::ONE + m00 - m11 - m22).sqrt();
+                let s = T::HALF / r;
+                Self::from_xyzw(r * T::HALF, (m01 + m10) * s, (m02 + m20) * s, (m21 - m12) * s)
+            } else {
+                let r = (T::ONE - m00 + m11 - m22).sqrt();
+                let s = T::HALF / r;
+                Self::from_xyzw((m01 + m10) * s, r * T::HALF, (m12 + m21) * s, (m02 - m20) * s)
+            }
+        } else if m00 + m11 < T::ZERO {
             let r = (T::ONE - m00 - m11 + m22).sqrt();
             let s = T::HALF / r;
             Self::from_xyzw((m02 + m20) * s, (m12 + m21) * s, r * T::HALF, (m10 - m01) * s)
+        } else {
+            let r = (T::ONE + m00 + m11 + m22).sqrt();
+            let s = T::HALF / r;
+            Self::from_xyzw((m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s, r * T::HALF)
         }
     }
 

@@ -750,17 +750,18 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
     let mut co = out.chunks_exact_mut(L::N);
     for (i, o) in (&mut cm).zip(&mut co) {
         let [m00, m10, m20, m01, m11, m21, m02, m12, m22] = L::load_mat3(i);
-        // Shepperd's branches of `Quaternion::from_mat3`, chosen per lane with masks.
-        let trace = m00 + m11 + m22;
-        let cw = m00.le(trace).and(m11.le(trace)).and(m22.le(trace));
-        let cx = m11.le(m00).and(m22.le(m00));
-        let cy = m22.le(m11);
-        let rw = one + trace;
+        // The two sign tests of `Quaternion::from_mat3`, per lane with masks; the same
+        // expressions, so each lane picks the scalar's case (and sign) exactly.
+        let zero = L::splat(L::S::ZERO);
+        let c_xy = m22.lt(zero);
+        let c_x = m11.lt(m00);
+        let c_z = (m00 + m11).lt(zero);
+        let pick = |x: L, y: L, z: L, w: L| L::select(c_xy, L::select(c_x, x, y), L::select(c_z, z, w));
         let rx = one + m00 - m11 - m22;
         let ry = one - m00 + m11 - m22;
         let rz = one - m00 - m11 + m22;
-        let r2 = L::select(cw, rw, L::select(cx, rx, L::select(cy, ry, rz)));
-        let r = r2.sqrt();
+        let rw = one + m00 + m11 + m22;
+        let r = pick(rx, ry, rz, rw).sqrt();
         let s = half / r;
         let h = r * half;
         let a = (m21 - m12) * s;
@@ -769,8 +770,7 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
         let d = (m01 + m10) * s;
         let e = (m02 + m20) * s;
         let f = (m12 + m21) * s;
-        let pick = |w: L, x: L, y: L, z: L| L::select(cw, w, L::select(cx, x, L::select(cy, y, z)));
-        L::store_quat([pick(a, h, d, e), pick(b, d, h, f), pick(c, e, f, h), pick(h, a, b, c)], o);
+        L::store_quat([pick(h, d, e, a), pick(d, h, f, b), pick(e, f, h, c), pick(a, b, c, h)], o);
     }
     scalar::from_mat3(cm.remainder(), co.into_remainder());
 }
