@@ -92,6 +92,29 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> O
     Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
 }
 
+/// The f32 from-to fast path, in f64: the reference for the SSE2 kernel in `simd.rs` (same
+/// operations in the same order, so the same bits). f32 inputs make the products in the
+/// cross and dot products exact, and their squares cannot overflow or underflow in f64 (so no
+/// range check: zero gives NaN, like the careful path). So q = (c, |a||b| + a·b) needs no
+/// cancellation guard for a·b ≥ −0.99 |a||b|: 1/(1 + cos) ≤ 100 amplifies f64 rounding to
+/// 1e-14, far below f32's. Below that cosine, or for NaN, `None` (the careful path).
+#[inline(always)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 form in simd.rs
+pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    let (a, b) = (a.map(f64::from), b.map(f64::from));
+    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let dot = |x: [f64; 3], y: [f64; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let (aa, bb, d) = (dot(a, a), dot(b, b), dot(a, b));
+    let nn = Real::sqrt(aa * bb);
+    if !(d >= nn * FROM_TO_CAREFUL_COS) {
+        return None;
+    }
+    let w = nn + d;
+    // |(c, w)|² = |c|² + w² = 2·|a||b|·w (Lagrange), known without summing q's squares.
+    let inv = 1.0 / Real::sqrt((nn + nn) * w);
+    Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(|x| x as f32))
+}
+
 /// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
 /// the inlined fast path never has to spill its inputs to the stack for this (rare) call.
 #[cold]

@@ -21,13 +21,102 @@ pub(crate) trait SingleOps: Sized {
     fn select_lt(x: Self, y: Self, a: Self, b: Self) -> Self;
 }
 
-/// f32 from-to through the f64 fast path: products of f32 values are exact in f64, so the
-/// cross and dot products carry no rounding and the result rounds once, at the end (about
-/// 1e-7 rad; the same formula in f32 arithmetic measured 4e-7 rad at 20% less time).
+/// f32 from-to: `construct::from_to_fast_f32_ref` (all arithmetic in f64, where f32 products
+/// are exact; about 1e-7 rad, the same formula in f32 arithmetic measured 4e-7 rad).
+#[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
-    let q = <f64 as SingleOps>::from_to_fast(a.map(|x| x as f64), b.map(|x| x as f64))?;
-    Some(q.map(|x| x as f32))
+    crate::construct::from_to_fast_f32_ref(a, b)
+}
+
+/// The SSE2 form of `construct::from_to_fast_f32_ref`: the same f64 operations in the same
+/// order, two lanes at a time, so the bits are the same. Written out because the compiler's
+/// own vectorisation of the reference spends more shuffles and conversions than the math.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    // SAFETY: SSE2 is x86-64 baseline; the loads read 8 bytes at a[0..2] / b[0..2] and 4 at
+    // a[2] / b[2], all inside the arrays; the store writes the 16 bytes of `out`; all unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let a01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
+        let b01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(b.as_ptr() as *const f64)));
+        let a2 = _mm_cvtps_pd(_mm_load_ss(&a[2]));
+        let b2 = _mm_cvtps_pd(_mm_load_ss(&b[2]));
+        // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
+        );
+        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
+        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes, and a·b in the same order.
+        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
+        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
+        let ab = _mm_mul_pd(a01, b01);
+        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
+        let nn = _mm_sqrt_sd(sq, _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq)));
+        if !(_mm_cvtsd_f64(d) >= _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS) {
+            return None;
+        }
+        let w = _mm_add_sd(nn, d);
+        let n = _mm_sqrt_sd(w, _mm_mul_sd(_mm_add_sd(nn, nn), w));
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_cvtpd_ps(_mm_mul_pd(cxy, inv));
+        let hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_unpacklo_pd(cz, w), inv));
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(lo, hi));
+        Some(out)
+    }
+}
+
+/// The SSE2 f32 from-to equals its scalar reference bit for bit.
+#[cfg(all(test, target_arch = "x86_64"))]
+mod from_to_tests {
+    /// Random directions and lengths 2^-60 … 2^60 (so the squares span f32's range), exact
+    /// and near (anti)parallel pairs, zeros, infinities and NaN: same bits (or both NaN), and
+    /// the same `None` for the careful path.
+    #[test]
+    fn from_to_f32_matches_reference_bitwise() {
+        let mut state = 0x6a09_e667_f3bc_c909u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, 3e38, f32::INFINITY, f32::NAN];
+        let (mut fast, mut careful) = (0, 0);
+        for i in 0..300_000 {
+            let mut v = || {
+                let r = next();
+                let m = ((r >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+                m * f32::from_bits((((r >> 8) % 121) as u32 + 67) << 23)
+            };
+            let a = [v(), v(), v()];
+            let mut b = [v(), v(), v()];
+            match i % 6 {
+                0 => b = a.map(|x| -x * 3.0),
+                1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-7 * a[0]],
+                2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
+                _ => {}
+            }
+            let got = super::from_to_fast_f32(a, b);
+            let want = crate::construct::from_to_fast_f32_ref(a, b);
+            match (got, want) {
+                (Some(g), Some(w)) => {
+                    let same =
+                        (0..4).all(|k| g[k].to_bits() == w[k].to_bits() || (g[k].is_nan() && w[k].is_nan()));
+                    assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
+                    fast += 1;
+                }
+                (None, None) => careful += 1,
+                _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
+            }
+        }
+        assert!(fast > 100_000 && careful > 40_000, "fast {fast}, careful {careful}");
+    }
 }
 
 /// `if x < y { a } else { b }` through an SSE compare mask, which the compiler keeps as a
