@@ -61,15 +61,17 @@ fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
 /// lose accuracy there in proportion to 1/sin of the angle.
 pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 
-/// The from-to fast path, in f64 for both precisions (f32 inputs are converted: their
-/// products are exact in f64): `None` for the careful path (d < −0.99 |a||b|, or |a|²|b|²
-/// outside `(lo, hi)`, which also catches zero and non-finite input).
+/// The from-to fast path for f64 (and the generic fallback of [`Real::from_to_fast`]): `None`
+/// for the careful path (d < −0.99 |a||b|, or |a|²|b|² outside `(lo, hi)`, which also catches
+/// zero and non-finite input). The reference for the SSE2 f64 kernel in `simd.rs` (same
+/// operations in the same order).
 ///
 /// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²) and m = n + |d|: q ∝ (c, m) for d ≥ 0; for
 /// d < 0 the same rotation scaled by m, (c·m, |c|²), whose scalar part has no cancellation
 /// (Lagrange: |c|² = (n − d)(n + d)). The choice is branch-free (random pairs are obtuse half
-/// the time), and the norm comes from the identity |q|² = 2·n·g·h rather than from q's
-/// components, which shortens the dependency chain (the kernel is latency-bound).
+/// the time), and the norm comes from the identity |q|² = 2·n·m·s (s = |c|² for d < 0, else 1)
+/// rather than from q's components, which shortens the dependency chain (the kernel is
+/// latency-bound): 2n·s and m are both one step after n.
 #[inline(always)]
 pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
     let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
@@ -85,11 +87,11 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> O
     }
     let m = nn + d.abs();
     // d ≥ 0: (c, m); d < 0: the same rotation scaled by m, (c·m, |c|²), no division.
-    let (g, h) = (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m));
-    let q = [c[0] * g, c[1] * g, c[2] * g, h];
-    // |q|² = 2·n·g·h (|c|² + m² = 2nm; |c|²m² + |c|⁴ = 2nm|c|²): known before q is.
-    let n = ((nn + nn) * g * h).sqrt();
-    Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
+    let (g, h, s) =
+        (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m), d.select_lt(T::ZERO, k2, T::ONE));
+    // |q|² = 2·n·m·s (|c|² + m² = 2nm; |c|²m² + |c|⁴ = 2nm|c|²).
+    let inv = T::ONE / ((nn + nn) * s * m).sqrt();
+    Some([c[0] * g * inv, c[1] * g * inv, c[2] * g * inv, h * inv])
 }
 
 /// The f32 from-to fast path, in f64: the reference for the SSE2 kernel in `simd.rs` (same

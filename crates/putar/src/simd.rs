@@ -71,6 +71,70 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
     }
 }
 
+/// The f64 from-to range: |a|²|b|² in (1e-290, 1e290), so nothing after it overflows.
+const FROM_TO_LO_F64: f64 = 1e-290;
+const FROM_TO_HI_F64: f64 = 1e290;
+
+/// f64 from-to: `construct::from_to_fast_ref`.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+    crate::construct::from_to_fast_ref(a, b, FROM_TO_LO_F64, FROM_TO_HI_F64)
+}
+
+/// The SSE2 form of `construct::from_to_fast_ref` for f64: the same operations in the same
+/// order (the selects are the same compare masks as `Real::select_lt`), so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+    // SAFETY: SSE2 is x86-64 baseline; the loads read a[0..2], a[2], b[0..2], b[2], inside the
+    // arrays; the stores write out[0..2] and out[2..4]; all unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let a01 = _mm_loadu_pd(a.as_ptr());
+        let b01 = _mm_loadu_pd(b.as_ptr());
+        let a2 = _mm_load_sd(&a[2]);
+        let b2 = _mm_load_sd(&b[2]);
+        // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
+        );
+        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
+        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        // (|a|², |b|²), a·b and |c|², each as (x0·y0 + x2·y2) + x1·y1.
+        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
+        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
+        let ab = _mm_mul_pd(a01, b01);
+        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
+        let cc = _mm_mul_pd(cxy, cxy);
+        let k2 = _mm_add_sd(_mm_add_sd(cc, _mm_mul_sd(cz, cz)), _mm_unpackhi_pd(cc, cc));
+        let p = _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq));
+        let pf = _mm_cvtsd_f64(p);
+        if !(pf > FROM_TO_LO_F64 && pf < FROM_TO_HI_F64) {
+            return None;
+        }
+        let nn = _mm_sqrt_sd(p, p);
+        if _mm_cvtsd_f64(d) < _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS {
+            return None;
+        }
+        let m = _mm_add_sd(nn, _mm_andnot_pd(_mm_set_sd(-0.0), d));
+        let one = _mm_set_sd(1.0);
+        let obtuse = _mm_cmplt_sd(d, _mm_setzero_pd());
+        let sel = |a: __m128d, b: __m128d| _mm_or_pd(_mm_and_pd(obtuse, a), _mm_andnot_pd(obtuse, b));
+        let (g, h, s) = (sel(m, one), sel(k2, m), sel(k2, one));
+        let n = _mm_sqrt_sd(m, _mm_mul_sd(_mm_mul_sd(_mm_add_sd(nn, nn), s), m));
+        let inv = _mm_div_sd(one, n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_mul_pd(_mm_mul_pd(cxy, _mm_unpacklo_pd(g, g)), inv);
+        let hi = _mm_mul_pd(_mm_unpacklo_pd(_mm_mul_sd(cz, g), h), inv);
+        let mut out = [0.0f64; 4];
+        _mm_storeu_pd(out.as_mut_ptr(), lo);
+        _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+        Some(out)
+    }
+}
+
 /// The SSE2 f32 from-to equals its scalar reference bit for bit.
 #[cfg(all(test, target_arch = "x86_64"))]
 mod from_to_tests {
@@ -117,6 +181,53 @@ mod from_to_tests {
         }
         assert!(fast > 100_000 && careful > 40_000, "fast {fast}, careful {careful}");
     }
+
+    /// The same for the SSE2 f64 kernel, lengths 2^-200 … 2^200 so both range bounds are
+    /// crossed, obtuse and acute pairs alike.
+    #[test]
+    fn from_to_f64_matches_reference_bitwise() {
+        let mut state = 0xbb67_ae85_84ca_a73bu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e300, f64::INFINITY, f64::NAN];
+        let (mut fast, mut careful, mut obtuse) = (0, 0, 0);
+        for i in 0..300_000 {
+            let mut v = || {
+                let r = next();
+                let m = ((r >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+                m * f64::from_bits(((r % 401) + 823) << 52)
+            };
+            let a = [v(), v(), v()];
+            let mut b = [v(), v(), v()];
+            match i % 6 {
+                0 => b = a.map(|x| -x * 3.0),
+                1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-9 * a[0]],
+                2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
+                _ => {}
+            }
+            let got = super::from_to_fast_f64(a, b);
+            let want = crate::construct::from_to_fast_ref(a, b, super::FROM_TO_LO_F64, super::FROM_TO_HI_F64);
+            match (got, want) {
+                (Some(g), Some(w)) => {
+                    let same =
+                        (0..4).all(|k| g[k].to_bits() == w[k].to_bits() || (g[k].is_nan() && w[k].is_nan()));
+                    assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
+                    fast += 1;
+                    obtuse += (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0) as u32;
+                }
+                (None, None) => careful += 1,
+                _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
+            }
+        }
+        assert!(
+            fast > 50_000 && careful > 40_000 && obtuse > 20_000,
+            "fast {fast}, careful {careful}, obtuse {obtuse}"
+        );
+    }
 }
 
 /// `if x < y { a } else { b }` through an SSE compare mask, which the compiler keeps as a
@@ -148,7 +259,7 @@ impl SingleOps for f64 {
     }
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
-        crate::construct::from_to_fast_ref(a, b, 1e-290, 1e290)
+        from_to_fast_f64(a, b)
     }
     #[inline(always)]
     fn select_lt(x: f64, y: f64, a: f64, b: f64) -> f64 {
