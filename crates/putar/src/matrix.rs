@@ -48,11 +48,12 @@ impl<T: Real> Quaternion<T> {
 
     /// The unit quaternion of a rotation matrix (the paper's `MatToQuat`, corrected).
     ///
-    /// Each of the four formulas takes a square root of 4q², one per component. The case is
-    /// chosen by two sign tests (Day's method): m22 < 0 ⇒ x or y (by m00 > m11), else z or w
-    /// (by m00 + m11 < 0). Each branch guarantees 4q² ≥ 1 for its component, for any matrix,
-    /// the same conditioning as Shepperd's arg-max of the trace and diagonal, so 180° rotations
-    /// (trace −1) are exact; but it needs two well-predicted branches instead of up to five.
+    /// Each of the four formulas starts from t = 4q² of one component (e.g. 4x² = 1 + m00 −
+    /// m11 − m22) and scales the four numerators by 1/(2√t). The case is chosen by two sign
+    /// tests (Day's method): m22 < 0 ⇒ x or y (by m00 > m11), else z or w (by m00 + m11 < 0).
+    /// Each branch guarantees t ≥ 1 for its component, for any matrix, the same conditioning
+    /// as Shepperd's arg-max of the trace and diagonal, so 180° rotations (trace −1) are exact;
+    /// but it needs two branches instead of up to five (and branch predictors learn two).
     /// The paper's code computes w in the non-trace branches as `(m[i][k] − m[k][i]) * s`; the
     /// right term is `(m[j][k] − m[k][j]) * s` (erratum 4).
     ///
@@ -76,24 +77,29 @@ impl<T: Real> Quaternion<T> {
         let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
         // 4x² = 1 + m00 − m11 − m22 etc.: with m22 < 0, whichever of m00, m11 is larger makes
         // its own 4q² ≥ 1; with m22 ≥ 0, m00 + m11 < 0 makes 4z² > 1 and otherwise 4w² ≥ 1.
+        // Each 4q² is summed as two non-negative halves, so its rounding error stays relative.
+        let s01 = m00 + m11;
+        // The root component is t·s, not √t/2: all four then share the one factor
+        // s = 1/(2√t), whose rounding only scales q and so leaves the rotation exact.
         if m22 < T::ZERO {
+            let (a, d01) = (T::ONE - m22, m00 - m11);
             if m11 < m00 {
-                let r = (T::ONE + m00 - m11 - m22).sqrt();
-                let s = T::HALF / r;
-                Self::from_xyzw(r * T::HALF, (m01 + m10) * s, (m02 + m20) * s, (m21 - m12) * s)
+                let t = a + d01;
+                let s = T::HALF / t.sqrt();
+                Self::from_xyzw(t * s, (m01 + m10) * s, (m02 + m20) * s, (m21 - m12) * s)
             } else {
-                let r = (T::ONE - m00 + m11 - m22).sqrt();
-                let s = T::HALF / r;
-                Self::from_xyzw((m01 + m10) * s, r * T::HALF, (m12 + m21) * s, (m02 - m20) * s)
+                let t = a - d01;
+                let s = T::HALF / t.sqrt();
+                Self::from_xyzw((m01 + m10) * s, t * s, (m12 + m21) * s, (m02 - m20) * s)
             }
-        } else if m00 + m11 < T::ZERO {
-            let r = (T::ONE - m00 - m11 + m22).sqrt();
-            let s = T::HALF / r;
-            Self::from_xyzw((m02 + m20) * s, (m12 + m21) * s, r * T::HALF, (m10 - m01) * s)
+        } else if s01 < T::ZERO {
+            let t = (T::ONE + m22) - s01;
+            let s = T::HALF / t.sqrt();
+            Self::from_xyzw((m02 + m20) * s, (m12 + m21) * s, t * s, (m10 - m01) * s)
         } else {
-            let r = (T::ONE + m00 + m11 + m22).sqrt();
-            let s = T::HALF / r;
-            Self::from_xyzw((m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s, r * T::HALF)
+            let t = (T::ONE + m22) + s01;
+            let s = T::HALF / t.sqrt();
+            Self::from_xyzw((m21 - m12) * s, (m02 - m20) * s, (m10 - m01) * s, t * s)
         }
     }
 

@@ -753,17 +753,13 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
         // The two sign tests of `Quaternion::from_mat3`, per lane with masks; the same
         // expressions, so each lane picks the scalar's case (and sign) exactly.
         let zero = L::splat(L::S::ZERO);
-        let c_xy = m22.lt(zero);
-        let c_x = m11.lt(m00);
-        let c_z = (m00 + m11).lt(zero);
+        let (s01, d01) = (m00 + m11, m00 - m11);
+        let (c_xy, c_x, c_z) = (m22.lt(zero), m11.lt(m00), s01.lt(zero));
         let pick = |x: L, y: L, z: L, w: L| L::select(c_xy, L::select(c_x, x, y), L::select(c_z, z, w));
-        let rx = one + m00 - m11 - m22;
-        let ry = one - m00 + m11 - m22;
-        let rz = one - m00 - m11 + m22;
-        let rw = one + m00 + m11 + m22;
-        let r = pick(rx, ry, rz, rw).sqrt();
-        let s = half / r;
-        let h = r * half;
+        let (one_m22, one_p22) = (one - m22, one + m22);
+        let t = pick(one_m22 + d01, one_m22 - d01, one_p22 - s01, one_p22 + s01);
+        let s = half / t.sqrt();
+        let h = t * s;
         let a = (m21 - m12) * s;
         let b = (m02 - m20) * s;
         let c = (m10 - m01) * s;
