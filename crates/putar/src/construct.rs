@@ -191,9 +191,10 @@ impl<T: Real> Quaternion<T> {
     /// finite magnitude works (huge or tiny inputs are rescaled by powers of two on a cold path).
     ///
     /// Exact for parallel vectors (identity); for exactly opposite vectors a 180° turn about
-    /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b), with the scalar
-    /// part written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without a
-    /// branch. Vectors more than about 172° apart take a careful path: the cross product with
+    /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b): f32 input is
+    /// computed in f64, where that sum loses nothing that f32 would keep; for f64 the scalar
+    /// part is written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without
+    /// a branch. Vectors more than about 172° apart take a careful path: the cross product with
     /// one rounding (f32 inputs in f64; Dekker products for f64), so near-opposite vectors stay
     /// accurate (within 1e-6 rad in f32 for vectors 1e-7 rad from antiparallel).
     /// Precondition: both non-zero and finite (see [`Quaternion::try_from_to_rotation`]).
