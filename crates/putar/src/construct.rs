@@ -61,10 +61,16 @@ fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
 /// lose accuracy there in proportion to 1/sin of the angle.
 pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 
+/// Bounds of the from-to fast path on |a|² and on |b|² (f64; f32 when the generic form runs
+/// in f32): each squared length normal with digits to spare, and the obtuse norm² below,
+/// between 0.04 and 4 times (|a|²|b|²)², finite and normal.
+pub(crate) const FROM_TO_SQ_RANGE_F64: (f64, f64) = (1e-75, 1e75);
+const FROM_TO_SQ_RANGE_F32: (f64, f64) = (1e-9, 1e9);
+
 /// The from-to fast path for f64 (and the generic fallback of [`Real::from_to_fast`]): `None`
-/// for the careful path (d < −0.99 |a||b|, or |a|²|b|² outside `(lo, hi)`, which also catches
-/// zero and non-finite input). The reference for the SSE2 f64 kernel in `simd.rs` (same
-/// operations in the same order).
+/// for the careful path (d < −0.99 |a||b|, or |a|² or |b|² outside [`FROM_TO_SQ_RANGE_F64`],
+/// which also catches zero, non-finite and subnormal-squared input). The reference for the
+/// SSE2 f64 kernel in `simd.rs` (same operations in the same order).
 ///
 /// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²) and m = n + |d|: q ∝ (c, m) for d ≥ 0; for
 /// d < 0 the same rotation scaled by m, (c·m, |c|²), whose scalar part has no cancellation
@@ -73,14 +79,16 @@ pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 /// rather than from q's components, which shortens the dependency chain (the kernel is
 /// latency-bound): 2n·s and m are both one step after n.
 #[inline(always)]
-pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
+pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
+    let (lo, hi) = if core::mem::size_of::<T>() == 4 { FROM_TO_SQ_RANGE_F32 } else { FROM_TO_SQ_RANGE_F64 };
+    let (lo, hi) = (T::from_f64(lo), T::from_f64(hi));
     let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
     let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     let (aa, d, bb, k2) = (dot(a, a), dot(a, b), dot(b, b), dot(c, c));
-    let p = aa * bb;
-    if !(p > lo && p < hi) {
+    if !(aa > lo && aa < hi && bb > lo && bb < hi) {
         return None;
     }
+    let p = aa * bb;
     let nn = p.sqrt();
     if d < nn * T::from_f64(FROM_TO_CAREFUL_COS) {
         return None;
@@ -222,10 +230,13 @@ impl<T: Real> Quaternion<T> {
             // f32 input squared twice still fits f64's range: no rescaling needed.
             return Self::from_to_wide(from, to);
         }
-        let nn2 = from.length_squared() * to.length_squared();
-        if !(nn2 > T::TINY_SQUARED && nn2 < T::HUGE_SQUARED) {
-            // |from||to| so large or small that the squares overflow or underflow (or zero/NaN
-            // input): rescale by powers of two, which leaves the directions exact.
+        let (aa, bb) = (from.length_squared(), to.length_squared());
+        let nn2 = aa * bb;
+        let in_range = |x: T| x > T::TINY_SQUARED && x < T::HUGE_SQUARED;
+        if !(in_range(aa) && in_range(bb) && in_range(nn2)) {
+            // A squared length or their product overflows or underflows (or loses digits as
+            // a subnormal; or zero/NaN input): rescale by powers of two, which leaves the
+            // directions exact.
             return Self::from_to_rescaled(from, to);
         }
         Self::from_to_scaled(from, to, nn2.sqrt())

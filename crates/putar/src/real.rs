@@ -165,7 +165,7 @@ pub trait Real:
     #[doc(hidden)]
     #[inline(always)]
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
-        crate::construct::from_to_fast_ref(a, b, Self::TINY_SQUARED, Self::HUGE_SQUARED)
+        crate::construct::from_to_fast_ref(a, b)
     }
     /// The hot path of [`crate::Quaternion::inverse`]: q̄/‖q‖², or `None` when ‖q‖² is
     /// outside the range where it neither overflows nor underflows (then the caller rescales).

@@ -71,15 +71,11 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
     }
 }
 
-/// The f64 from-to range: |a|²|b|² in (1e-290, 1e290), so nothing after it overflows.
-const FROM_TO_LO_F64: f64 = 1e-290;
-const FROM_TO_HI_F64: f64 = 1e290;
-
 /// f64 from-to: `construct::from_to_fast_ref`.
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
-    crate::construct::from_to_fast_ref(a, b, FROM_TO_LO_F64, FROM_TO_HI_F64)
+    crate::construct::from_to_fast_ref(a, b)
 }
 
 /// The SSE2 form of `construct::from_to_fast_ref` for f64: the same operations in the same
@@ -109,11 +105,13 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
         let cc = _mm_mul_pd(cxy, cxy);
         let k2 = _mm_add_sd(_mm_add_sd(cc, _mm_mul_sd(cz, cz)), _mm_unpackhi_pd(cc, cc));
-        let p = _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq));
-        let pf = _mm_cvtsd_f64(p);
-        if !(pf > FROM_TO_LO_F64 && pf < FROM_TO_HI_F64) {
+        // Both squared lengths in range, one packed compare pair (NaN fails both).
+        let (lo, hi) = crate::construct::FROM_TO_SQ_RANGE_F64;
+        let ok = _mm_and_pd(_mm_cmpgt_pd(sq, _mm_set1_pd(lo)), _mm_cmplt_pd(sq, _mm_set1_pd(hi)));
+        if _mm_movemask_pd(ok) != 0b11 {
             return None;
         }
+        let p = _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq));
         let nn = _mm_sqrt_sd(p, p);
         if _mm_cvtsd_f64(d) < _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS {
             return None;
@@ -182,7 +180,7 @@ mod from_to_tests {
         assert!(fast > 100_000 && careful > 40_000, "fast {fast}, careful {careful}");
     }
 
-    /// The same for the SSE2 f64 kernel, lengths 2^-200 … 2^200 so both range bounds are
+    /// The same for the SSE2 f64 kernel, lengths 2^-150 … 2^150 so both range bounds are
     /// crossed, obtuse and acute pairs alike.
     #[test]
     fn from_to_f64_matches_reference_bitwise() {
@@ -199,7 +197,7 @@ mod from_to_tests {
             let mut v = || {
                 let r = next();
                 let m = ((r >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
-                m * f64::from_bits(((r % 401) + 823) << 52)
+                m * f64::from_bits(((r % 301) + 873) << 52)
             };
             let a = [v(), v(), v()];
             let mut b = [v(), v(), v()];
@@ -210,7 +208,7 @@ mod from_to_tests {
                 _ => {}
             }
             let got = super::from_to_fast_f64(a, b);
-            let want = crate::construct::from_to_fast_ref(a, b, super::FROM_TO_LO_F64, super::FROM_TO_HI_F64);
+            let want = crate::construct::from_to_fast_ref(a, b);
             match (got, want) {
                 (Some(g), Some(w)) => {
                     let same =

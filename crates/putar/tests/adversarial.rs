@@ -238,6 +238,38 @@ fn from_to_magnitudes<T: Real>() {
 }
 both!(from_to_rotation_any_magnitude_and_nearly_parallel, from_to_magnitudes);
 
+/// Acute, obtuse and nearly opposite pairs with |a|, |b| each scaled by every power of two
+/// 2^-k…2^k that keeps the vectors normal (f32: k = 120, f64: k = 1000): the result is unit
+/// and within 16ε (2e-6 rad for the nearly opposite f32 pair) of the f64 reference. (The f64
+/// fast path once let |a|²|b|² up to 1e290 through, where its norm² ~ (|a||b|)⁴ overflows:
+/// obtuse pairs of length ~1e70 came out as the zero quaternion, ~1e-70 as NaN.)
+fn from_to_every_magnitude<T: Real>() {
+    let k = if is_f32::<T>() { 120 } else { 1000 };
+    let pairs = [
+        (v::<T>(1.0, 0.0, 0.0), v::<T>(-0.5, 0.866, 0.0)),
+        (v::<T>(0.6, -0.8, 0.0), v::<T>(0.0, 0.6, 0.8)),
+        (v::<T>(0.0, 0.0, 1.0), v::<T>(0.3, 0.1, 0.9)),
+        (v::<T>(1.0, 2.0, 3.0), v::<T>(-1.0, -2.0, -2.9)),
+    ];
+    for (i, &(a, b)) in pairs.iter().enumerate() {
+        let want = from_to_reference(a, b);
+        let tol = if i == 3 && is_f32::<T>() { 2e-6 } else { 16.0 * T::EPSILON.to_f64() };
+        for ea in (-k..=k).step_by(7) {
+            for eb in [-k, -k / 2, -1, 0, 3, k / 2, k] {
+                let (sa, sb) = (T::from_f64(2f64.powi(ea)), T::from_f64(2f64.powi(eb)));
+                let q = Quaternion::from_to_rotation(a * sa, b * sb);
+                let err = angle_f64(q.cast::<f64>(), want);
+                let len = q.cast::<f64>().length();
+                assert!(
+                    err <= tol && (len - 1.0).abs() <= 8.0 * T::EPSILON.to_f64(),
+                    "pair {i}, 2^{ea}, 2^{eb}: {q}"
+                );
+            }
+        }
+    }
+}
+both!(from_to_rotation_unit_and_accurate_at_every_magnitude, from_to_every_magnitude);
+
 // ---------------------------------------------------------------------------------------------
 // Tiny angles
 // ---------------------------------------------------------------------------------------------
