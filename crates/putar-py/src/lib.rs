@@ -235,6 +235,25 @@ fn as_matrix<'py>(py: Python<'py>, quat: Arr<'py>) -> PyResult<Out<'py>> {
     Ok(out)
 }
 
+/// scipy's sign for `from_matrix`: the component of its Shepperd case (the first largest of
+/// m00, m11, m22 and the trace) is positive. The core's `from_mat3` picks its case by two sign
+/// tests instead, which gives −q for about 3% of random matrices; q and −q are the same
+/// rotation, and this keeps `as_quat()` equal to scipy's.
+fn scipy_sign(m: &DMat3, q: DQuat) -> DQuat {
+    let d = [m.get(0, 0), m.get(1, 1), m.get(2, 2)];
+    let (mut k, mut best) = (0, d[0]);
+    for (i, v) in [d[1], d[2], d[0] + d[1] + d[2]].into_iter().enumerate() {
+        if v > best {
+            (k, best) = (i + 1, v);
+        }
+    }
+    if q.to_array()[k] < 0.0 {
+        -q
+    } else {
+        q
+    }
+}
+
 /// Quaternions of matrices (…, 3, 3). Returns (quats, first index with det ≤ 0 or −1, first
 /// index with non-finite entries or −1). Matrices that are orthogonal to scipy's tolerance
 /// (M Mᵀ ≈ I with rtol 1e-5, atol 1e-12) use the exact Shepperd conversion, others the nearest
@@ -257,7 +276,7 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
         for_each_out::<4, _>(o, |i, o| {
             let mat = mat_at(m, i);
             if assume_valid {
-                put_quat(o, DQuat::from_mat3(&mat).normalize());
+                put_quat(o, scipy_sign(&mat, DQuat::from_mat3(&mat).normalize()));
                 return;
             }
             if !mat.is_finite() {
@@ -282,7 +301,7 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
                 }
             }
             let q = if ortho {
-                DQuat::from_mat3(&mat).normalize()
+                scipy_sign(&mat, DQuat::from_mat3(&mat).normalize())
             } else {
                 DQuat::from_mat3_nearest(&mat).unwrap_or(DQuat::NAN)
             };

@@ -94,6 +94,21 @@ def test_from_matrix_random_near_180_and_non_orthogonal():
     assert ok, err
 
 
+def test_from_matrix_same_sign_as_scipy():
+    # Not just the same rotation: the same quaternion, sign included (scipy's Shepperd rule),
+    # for random, near-180° and exact 180° rotation matrices, checked and assume_valid.
+    # Its own generator: drawing from the shared RNG would change the later tests' inputs.
+    rng = np.random.default_rng(20261213)
+    axes = rng.normal(size=(300, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    near180 = SR.from_rotvec(axes * (np.pi - np.logspace(-12, -1, 300))[:, None]).as_matrix()
+    mats = np.concatenate([SR.from_quat(rand_quat(rng=rng)).as_matrix(), near180, SR.from_rotvec(axes * np.pi).as_matrix()])
+    for assume_valid in [False, True]:
+        got = PR.from_matrix(mats, assume_valid=assume_valid).as_quat()
+        want = SR.from_matrix(mats, assume_valid=assume_valid).as_quat()
+        np.testing.assert_allclose(got, want, atol=1e-12, rtol=0)
+
+
 def test_rotvec_mrp():
     rv = np.concatenate([
         RNG.normal(size=(N, 3)),
