@@ -61,35 +61,68 @@ fn rescale_pow2<T: Real>(v: Vector3<T>) -> Vector3<T> {
 /// lose accuracy there in proportion to 1/sin of the angle.
 pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 
-/// The from-to fast path, in f64 for both precisions (f32 inputs are converted: their
-/// products are exact in f64): `None` for the careful path (d < −0.99 |a||b|, or |a|²|b|²
-/// outside `(lo, hi)`, which also catches zero and non-finite input).
+/// Bounds of the from-to fast path on |a|² and on |b|² (f64; f32 when the generic form runs
+/// in f32): each squared length normal with digits to spare, and the obtuse norm² below,
+/// between 0.04 and 4 times (|a|²|b|²)², finite and normal.
+pub(crate) const FROM_TO_SQ_RANGE_F64: (f64, f64) = (1e-75, 1e75);
+const FROM_TO_SQ_RANGE_F32: (f64, f64) = (1e-9, 1e9);
+
+/// The from-to fast path for f64 (and the generic fallback of [`Real::from_to_fast`]): `None`
+/// for the careful path (d < −0.99 |a||b|, or |a|² or |b|² outside [`FROM_TO_SQ_RANGE_F64`],
+/// which also catches zero, non-finite and subnormal-squared input). The reference for the
+/// SSE2 f64 kernel in `simd.rs` (same operations in the same order).
 ///
 /// With d = a·b, c = a×b, n = |a||b| = √(|a|²|b|²) and m = n + |d|: q ∝ (c, m) for d ≥ 0; for
 /// d < 0 the same rotation scaled by m, (c·m, |c|²), whose scalar part has no cancellation
 /// (Lagrange: |c|² = (n − d)(n + d)). The choice is branch-free (random pairs are obtuse half
-/// the time), and the norm comes from the identity |q|² = 2·n·g·h rather than from q's
-/// components, which shortens the dependency chain (the kernel is latency-bound).
+/// the time), and the norm comes from the identity |q|² = 2·n·m·s (s = |c|² for d < 0, else 1)
+/// rather than from q's components, which shortens the dependency chain (the kernel is
+/// latency-bound): 2n·s and m are both one step after n.
 #[inline(always)]
-pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3], lo: T, hi: T) -> Option<[T; 4]> {
+pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
+    let (lo, hi) = if core::mem::size_of::<T>() == 4 { FROM_TO_SQ_RANGE_F32 } else { FROM_TO_SQ_RANGE_F64 };
+    let (lo, hi) = (T::from_f64(lo), T::from_f64(hi));
     let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
     let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     let (aa, d, bb, k2) = (dot(a, a), dot(a, b), dot(b, b), dot(c, c));
-    let p = aa * bb;
-    if !(p > lo && p < hi) {
+    if !(aa > lo && aa < hi && bb > lo && bb < hi) {
         return None;
     }
+    let p = aa * bb;
     let nn = p.sqrt();
     if d < nn * T::from_f64(FROM_TO_CAREFUL_COS) {
         return None;
     }
     let m = nn + d.abs();
     // d ≥ 0: (c, m); d < 0: the same rotation scaled by m, (c·m, |c|²), no division.
-    let (g, h) = (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m));
-    let q = [c[0] * g, c[1] * g, c[2] * g, h];
-    // |q|² = 2·n·g·h (|c|² + m² = 2nm; |c|²m² + |c|⁴ = 2nm|c|²): known before q is.
-    let n = ((nn + nn) * g * h).sqrt();
-    Some([q[0] / n, q[1] / n, q[2] / n, q[3] / n])
+    let (g, h, s) =
+        (d.select_lt(T::ZERO, m, T::ONE), d.select_lt(T::ZERO, k2, m), d.select_lt(T::ZERO, k2, T::ONE));
+    // |q|² = 2·n·m·s (|c|² + m² = 2nm; |c|²m² + |c|⁴ = 2nm|c|²).
+    let inv = T::ONE / ((nn + nn) * s * m).sqrt();
+    Some([c[0] * g * inv, c[1] * g * inv, c[2] * g * inv, h * inv])
+}
+
+/// The f32 from-to fast path, in f64: the reference for the SSE2 kernel in `simd.rs` (same
+/// operations in the same order, so the same bits). f32 inputs make the products in the
+/// cross and dot products exact, and their squares cannot overflow or underflow in f64 (so no
+/// range check: zero gives NaN, like the careful path). So q = (c, |a||b| + a·b) needs no
+/// cancellation guard for a·b ≥ −0.99 |a||b|: 1/(1 + cos) ≤ 100 amplifies f64 rounding to
+/// 1e-14, far below f32's. Below that cosine, or for NaN, `None` (the careful path).
+#[inline(always)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 form in simd.rs
+pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    let (a, b) = (a.map(f64::from), b.map(f64::from));
+    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let dot = |x: [f64; 3], y: [f64; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let (aa, bb, d) = (dot(a, a), dot(b, b), dot(a, b));
+    let nn = Real::sqrt(aa * bb);
+    if !(d >= nn * FROM_TO_CAREFUL_COS) {
+        return None;
+    }
+    let w = nn + d;
+    // |(c, w)|² = |c|² + w² = 2·|a||b|·w (Lagrange), known without summing q's squares.
+    let inv = 1.0 / Real::sqrt((nn + nn) * w);
+    Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(|x| x as f32))
 }
 
 /// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
@@ -166,9 +199,10 @@ impl<T: Real> Quaternion<T> {
     /// finite magnitude works (huge or tiny inputs are rescaled by powers of two on a cold path).
     ///
     /// Exact for parallel vectors (identity); for exactly opposite vectors a 180° turn about
-    /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b), with the scalar
-    /// part written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without a
-    /// branch. Vectors more than about 172° apart take a careful path: the cross product with
+    /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b): f32 input is
+    /// computed in f64, where that sum loses nothing that f32 would keep; for f64 the scalar
+    /// part is written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without
+    /// a branch. Vectors more than about 172° apart take a careful path: the cross product with
     /// one rounding (f32 inputs in f64; Dekker products for f64), so near-opposite vectors stay
     /// accurate (within 1e-6 rad in f32 for vectors 1e-7 rad from antiparallel).
     /// Precondition: both non-zero and finite (see [`Quaternion::try_from_to_rotation`]).
@@ -196,10 +230,13 @@ impl<T: Real> Quaternion<T> {
             // f32 input squared twice still fits f64's range: no rescaling needed.
             return Self::from_to_wide(from, to);
         }
-        let nn2 = from.length_squared() * to.length_squared();
-        if !(nn2 > T::TINY_SQUARED && nn2 < T::HUGE_SQUARED) {
-            // |from||to| so large or small that the squares overflow or underflow (or zero/NaN
-            // input): rescale by powers of two, which leaves the directions exact.
+        let (aa, bb) = (from.length_squared(), to.length_squared());
+        let nn2 = aa * bb;
+        let in_range = |x: T| x > T::TINY_SQUARED && x < T::HUGE_SQUARED;
+        if !(in_range(aa) && in_range(bb) && in_range(nn2)) {
+            // A squared length or their product overflows or underflows (or loses digits as
+            // a subnormal; or zero/NaN input): rescale by powers of two, which leaves the
+            // directions exact.
             return Self::from_to_rescaled(from, to);
         }
         Self::from_to_scaled(from, to, nn2.sqrt())
