@@ -224,7 +224,10 @@ fn slerp_short<T: Real>(a: Quaternion<T>, b: Quaternion<T>, t: T) -> Quaternion<
     let (a, b) = (a.cast::<f64>(), b.cast::<f64>());
     // For f32 inputs the products are exact in f64 and the sum nearly so.
     let d = dot_pairs(a, b);
-    let x = d.abs();
+    // Off the unit sphere |a·b| can pass 1 (rounding, or non-unit input against the
+    // precondition); clamping keeps the polynomials in range, so the answer stays finite
+    // like the batch lanes' (a NaN d stays NaN: the comparison is false).
+    let x = if d.abs() > 1.0 { 1.0 } else { d.abs() };
     let z = (1.0 - x) * 0.5;
     // K's polynomial as two halves, one per lane: P = lo + z^H·hi.
     let z2 = z * z;
