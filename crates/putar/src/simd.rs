@@ -213,30 +213,33 @@ fn norm2_splat(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
 impl SingleOps for f32 {
     /// r = aw·b + ax·(bw, −bz, by, −bx) + ay·(bz, bw, −bx, −by) + az·(−by, bx, bw, −bz), summed
     /// left to right exactly as the scalar formula does (x·(−y) = −(x·y) in IEEE arithmetic).
+    /// The signs come from two flipped inputs, ā = (−ax, −ay, −az, aw) and
+    /// b' = (bx, −by, −bz, bw), picked up by the shuffles: ax·(bw, −bz, by, −bx) is
+    /// (ax, ax, −ax, −ax)·(bw, −bz, −by, bx), and so on. Two sign flips instead of three
+    /// (16 vector operations, not 17: the kernel is bound by them).
     #[inline(always)]
     fn hamilton_product(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
         // SAFETY: SSE is part of the x86-64 baseline, so every intrinsic here is available on
-        // any CPU this code runs on; `out` is 16 writable bytes and the store is unaligned.
+        // any CPU this code runs on; `a`, `b` and `out` are 16 bytes each and the loads and
+        // the store are unaligned.
         unsafe {
             use core::arch::x86_64::*;
-            let va = _mm_set_ps(a[3], a[2], a[1], a[0]);
-            let vb = _mm_set_ps(b[3], b[2], b[1], b[0]);
+            let va = _mm_loadu_ps(a.as_ptr());
+            let vb = _mm_loadu_ps(b.as_ptr());
+            let ca = _mm_xor_ps(va, _mm_set_ps(0.0, -0.0, -0.0, -0.0)); // ā
+            let bs = _mm_xor_ps(vb, _mm_set_ps(0.0, -0.0, -0.0, 0.0)); // b'
+            // Lane order of _MM_SHUFFLE(d, c, b, a): result = (x[a], x[b], y[c], y[d]).
             let aw = _mm_shuffle_ps::<0xFF>(va, va);
-            let ax = _mm_shuffle_ps::<0x00>(va, va);
-            let ay = _mm_shuffle_ps::<0x55>(va, va);
+            let ax = _mm_shuffle_ps::<0x00>(va, ca); // (ax, ax, −ax, −ax)
+            let ay = _mm_shuffle_ps::<0x55>(va, ca); // (ay, ay, −ay, −ay)
             let az = _mm_shuffle_ps::<0xAA>(va, va);
-            // Lane order of _MM_SHUFFLE(d, c, b, a): result = (v[a], v[b], v[c], v[d]).
-            let b1 = _mm_shuffle_ps::<0b00_01_10_11>(vb, vb); // (bw, bz, by, bx)
+            let b1 = _mm_shuffle_ps::<0b00_01_10_11>(bs, bs); // (bw, −bz, −by, bx)
             let b2 = _mm_shuffle_ps::<0b01_00_11_10>(vb, vb); // (bz, bw, bx, by)
-            let b3 = _mm_shuffle_ps::<0b10_11_00_01>(vb, vb); // (by, bx, bw, bz)
-            let sign = |x: f32, y: f32, z: f32, w: f32| _mm_set_ps(w, z, y, x);
-            let s1 = sign(0.0, -0.0, 0.0, -0.0);
-            let s2 = sign(0.0, 0.0, -0.0, -0.0);
-            let s3 = sign(-0.0, 0.0, 0.0, -0.0);
+            let b3 = _mm_shuffle_ps::<0b10_11_00_01>(bs, bs); // (−by, bx, bw, −bz)
             let t0 = _mm_mul_ps(aw, vb);
-            let t1 = _mm_xor_ps(_mm_mul_ps(ax, b1), s1);
-            let t2 = _mm_xor_ps(_mm_mul_ps(ay, b2), s2);
-            let t3 = _mm_xor_ps(_mm_mul_ps(az, b3), s3);
+            let t1 = _mm_mul_ps(ax, b1);
+            let t2 = _mm_mul_ps(ay, b2);
+            let t3 = _mm_mul_ps(az, b3);
             let r = _mm_add_ps(_mm_add_ps(_mm_add_ps(t0, t1), t2), t3);
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), r);
