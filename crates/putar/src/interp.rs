@@ -23,10 +23,8 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn nlerp(self, end: Self, t: T) -> Self {
-        // A branch, not a ±1 multiplier: predicted on coherent (or the benchmark's repeated)
-        // inputs, where the multiplier measured ~15% slower for lengthening the dependency chain.
-        let end = if self.dot(end) < T::ZERO { -end } else { end };
-        self.lerp(end, t).normalize()
+        // The scalar reference is `quat::nlerp_scalar`; f32 on x86-64 runs it in SSE.
+        Self::from_array(T::quat_nlerp(self.to_array(), end.to_array(), t))
     }
 
     /// Spherical linear interpolation along the shortest path (the paper's

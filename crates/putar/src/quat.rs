@@ -627,6 +627,18 @@ pub(crate) fn normalize_in_range_scalar<T: Real>(q: [T; 4]) -> Option<[T; 4]> {
     }
 }
 
+/// nlerp on `[x, y, z, w]` arrays, the reference of the SIMD form: `end` flipped when the dot
+/// product's sign bit is set (negative, or the −0 tie, where both ways are equally short),
+/// then a + (b − a)·t per component, then [`Quaternion::normalize`]. A branch, not a ±1
+/// multiplier: predicted on coherent inputs, where the multiplier measured ~15% slower for
+/// lengthening the dependency chain.
+#[inline(always)]
+pub(crate) fn nlerp_scalar<T: Real>(a: [T; 4], b: [T; 4], t: T) -> [T; 4] {
+    let (a, b) = (Quaternion::from_array(a), Quaternion::from_array(b));
+    let b = if !a.dot(b).is_sign_positive() { -b } else { b };
+    a.lerp(b, t).normalize().to_array()
+}
+
 /// The Hamilton product on `[x, y, z, w]` arrays: the reference every SIMD form reproduces.
 #[inline(always)]
 pub(crate) fn hamilton_product_scalar<T: Real>(a: [T; 4], b: [T; 4]) -> [T; 4] {

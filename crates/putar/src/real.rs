@@ -180,6 +180,12 @@ pub trait Real:
     fn quat_normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
         crate::quat::normalize_in_range_scalar(q)
     }
+    /// [`crate::Quaternion::nlerp`] on `[x, y, z, w]` arrays.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn quat_nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4] {
+        crate::quat::nlerp_scalar(a, b, t)
+    }
 }
 
 macro_rules! impl_real {
@@ -343,6 +349,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn quat_normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]> {
                 <$t as crate::simd::SingleOps>::normalize_in_range(q)
+            }
+            #[inline(always)]
+            fn quat_nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4] {
+                <$t as crate::simd::SingleOps>::nlerp(a, b, t)
             }
         }
     };

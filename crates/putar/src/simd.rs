@@ -15,6 +15,8 @@ pub(crate) trait SingleOps: Sized {
     fn inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
     /// q / ‖q‖, or `None` as for [`SingleOps::inverse_in_range`].
     fn normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
+    /// nlerp (see `quat::nlerp_scalar`, the reference).
+    fn nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4];
     /// The from-to fast path (see `construct::from_to_fast_ref`), `None` for the careful path.
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
     /// `if x < y { a } else { b }`, branch-free.
@@ -56,6 +58,10 @@ impl SingleOps for f64 {
     #[inline(always)]
     fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
         crate::quat::normalize_in_range_scalar(q)
+    }
+    #[inline(always)]
+    fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        crate::quat::nlerp_scalar(a, b, t)
     }
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
@@ -185,6 +191,10 @@ impl SingleOps for f32 {
         normalize_in_range_f32_ref(q)
     }
     #[inline(always)]
+    fn nlerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+        crate::quat::nlerp_scalar(a, b, t)
+    }
+    #[inline(always)]
     fn from_to_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         from_to_fast_f32(a, b)
     }
@@ -228,7 +238,7 @@ impl SingleOps for f32 {
             let vb = _mm_loadu_ps(b.as_ptr());
             let ca = _mm_xor_ps(va, _mm_set_ps(0.0, -0.0, -0.0, -0.0)); // ā
             let bs = _mm_xor_ps(vb, _mm_set_ps(0.0, -0.0, -0.0, 0.0)); // b'
-            // Lane order of _MM_SHUFFLE(d, c, b, a): result = (x[a], x[b], y[c], y[d]).
+                                                                       // Lane order of _MM_SHUFFLE(d, c, b, a): result = (x[a], x[b], y[c], y[d]).
             let aw = _mm_shuffle_ps::<0xFF>(va, va);
             let ax = _mm_shuffle_ps::<0x00>(va, ca); // (ax, ax, −ax, −ax)
             let ay = _mm_shuffle_ps::<0x55>(va, ca); // (ay, ay, −ay, −ay)
@@ -255,6 +265,31 @@ impl SingleOps for f32 {
     #[inline(always)]
     fn normalize_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
         Some(quat_normalize_sse(q))
+    }
+
+    /// The reference's operations lane for lane, with the flip as the dot product's sign bit
+    /// xored into `b` instead of a branch (the benchmark's random pairs flip half the time),
+    /// and the dot summed pairwise, (x x' + y y') + (z z' + w w'), which only decides the
+    /// flip: the two orders can disagree on the sign only when the dot is within rounding of
+    /// zero, where both hemispheres are equally short.
+    #[inline(always)]
+    fn nlerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+        // SAFETY: SSE is x86-64 baseline; `a`, `b` and `out` are 16 bytes each, the loads and
+        // the store are unaligned.
+        unsafe {
+            use core::arch::x86_64::*;
+            let va = _mm_loadu_ps(a.as_ptr());
+            let vb = _mm_loadu_ps(b.as_ptr());
+            let p = _mm_mul_ps(va, vb);
+            let s = _mm_add_ps(p, _mm_shuffle_ps::<0b10_11_00_01>(p, p));
+            let d = _mm_add_ps(s, _mm_shuffle_ps::<0b01_00_11_10>(s, s));
+            // The sign bit of d in every lane: −b where d has its sign bit set.
+            let e = _mm_xor_ps(vb, _mm_and_ps(d, _mm_set1_ps(-0.0)));
+            let l = _mm_add_ps(va, _mm_mul_ps(_mm_sub_ps(e, va), _mm_set1_ps(t)));
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), normalize_m128(l));
+            out
+        }
     }
 
     #[inline(always)]
@@ -309,13 +344,25 @@ fn quat_normalize_sse(q: [f32; 4]) -> [f32; 4] {
     // SAFETY: as in `quat_inverse_sse`.
     unsafe {
         use core::arch::x86_64::*;
-        let v = _mm_loadu_ps(q.as_ptr());
-        let n2 = norm2_splat(v);
-        let r =
-            if in_range_f32(_mm_cvtss_f32(n2)) { _mm_div_ps(v, _mm_sqrt_ps(n2)) } else { normalize_cold(v) };
         let mut out = [0.0f32; 4];
-        _mm_storeu_ps(out.as_mut_ptr(), r);
+        _mm_storeu_ps(out.as_mut_ptr(), normalize_m128(_mm_loadu_ps(q.as_ptr())));
         out
+    }
+}
+
+/// [`quat_normalize_sse`] on a register.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn normalize_m128(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    // SAFETY: SSE is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        let n2 = norm2_splat(v);
+        if in_range_f32(_mm_cvtss_f32(n2)) {
+            _mm_div_ps(v, _mm_sqrt_ps(n2))
+        } else {
+            normalize_cold(v)
+        }
     }
 }
 
@@ -395,6 +442,56 @@ mod tests {
             }
         }
         assert!(hot > 10_000 && cold > 10_000, "hot {hot}, cold {cold}: both paths must be exercised");
+    }
+
+    /// The SIMD nlerp equals the scalar reference bit for bit (flipped and unflipped pairs,
+    /// tiny and huge norms that take the cold path, NaN), except where the two dot-product
+    /// orders disagree on the sign, which the test requires to be within rounding of zero.
+    #[test]
+    fn nlerp_matches_reference_bitwise() {
+        use crate::quat::nlerp_scalar;
+        let mut state = 0x1234_5678_9abc_def1u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut flipped, mut cold, mut disagree) = (0, 0, 0);
+        for i in 0..200_000 {
+            let mut unit = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+            let scale = match i % 10 {
+                0 => 1e-20,
+                1 => 3e18,
+                _ => 1.0,
+            };
+            let mut a = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+            let b = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+            if i % 997 == 0 {
+                a[2] = f32::NAN;
+            }
+            let t = unit() * 0.75 + 0.5;
+            let want = nlerp_scalar(a, b, t);
+            let got = <f32 as SingleOps>::nlerp(a, b, t);
+            let d_seq = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+            let d_pair = (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
+            if d_seq.is_sign_negative() != d_pair.is_sign_negative() {
+                let m: f32 = (0..4).map(|k| (a[k] * b[k]).abs()).sum();
+                assert!(d_seq.abs() <= 4.0 * f32::EPSILON * m, "{a:?} {b:?}: dots {d_seq} {d_pair}");
+                disagree += 1;
+                continue;
+            }
+            assert!(same_bits(got, want), "nlerp({a:?}, {b:?}, {t}): {got:?}, reference {want:?}");
+            flipped += d_seq.is_sign_negative() as u32;
+            let l: [f32; 4] = core::array::from_fn(|k| a[k] + (b[k] - a[k]) * t);
+            cold += !super::in_range_f32(norm2(l)) as u32;
+        }
+        assert!(flipped > 50_000 && cold > 20_000, "flipped {flipped}, cold {cold}: paths not exercised");
+        assert!(disagree < 100, "{disagree} sign disagreements");
+    }
+
+    fn norm2(q: [f32; 4]) -> f32 {
+        super::norm2_pairwise_f32(q)
     }
 
     /// The SIMD product equals the scalar reference bit for bit, specials included.
