@@ -49,7 +49,14 @@ macro_rules! select_lt_sse {
 impl SingleOps for f64 {
     #[inline(always)]
     fn hamilton_product(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-        crate::quat::hamilton_product_scalar(a, b)
+        #[cfg(target_arch = "x86_64")]
+        {
+            hamilton_product_f64_sse2(a, b)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            crate::quat::hamilton_product_scalar(a, b)
+        }
     }
     #[inline(always)]
     fn inverse_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
@@ -88,6 +95,39 @@ impl SingleOps for f64 {
         {
             crate::real::select(x < y, a, b)
         }
+    }
+}
+
+/// The f64 Hamilton product in two SSE2 registers per quaternion, lo = (x, y), hi = (z, w):
+/// r.lo = ((aw·b.lo + (ax, −ax)·(bw, bz)) + ay·b.hi) − (az, −az)·(by, bx) and
+/// r.hi = ((aw·b.hi + (ax, −ax)·(by, bx)) − ay·b.lo) + (az, −az)·(bw, bz), which is the scalar
+/// formula's terms in its order with its signs (x − (−y) = x + y exactly), so the result is bit
+/// for bit the reference's, in 22 vector operations (the compiler's vectorization of the scalar
+/// form takes about 35).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn hamilton_product_f64_sse2(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    // SAFETY: SSE2 is x86-64 baseline; `a`, `b` and `out` are 32 bytes each, the loads and
+    // stores are unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let (alo, ahi) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(a.as_ptr().add(2)));
+        let (blo, bhi) = (_mm_loadu_pd(b.as_ptr()), _mm_loadu_pd(b.as_ptr().add(2)));
+        let sign = _mm_set_pd(-0.0, 0.0); // (+0, −0): flips the high lane
+        let ax = _mm_xor_pd(_mm_unpacklo_pd(alo, alo), sign);
+        let ay = _mm_unpackhi_pd(alo, alo);
+        let az = _mm_xor_pd(_mm_unpacklo_pd(ahi, ahi), sign);
+        let aw = _mm_unpackhi_pd(ahi, ahi);
+        let swlo = _mm_shuffle_pd::<0b01>(blo, blo); // (by, bx)
+        let swhi = _mm_shuffle_pd::<0b01>(bhi, bhi); // (bw, bz)
+        let lo = _mm_add_pd(_mm_mul_pd(aw, blo), _mm_mul_pd(ax, swhi));
+        let lo = _mm_sub_pd(_mm_add_pd(lo, _mm_mul_pd(ay, bhi)), _mm_mul_pd(az, swlo));
+        let hi = _mm_add_pd(_mm_mul_pd(aw, bhi), _mm_mul_pd(ax, swlo));
+        let hi = _mm_add_pd(_mm_sub_pd(hi, _mm_mul_pd(ay, blo)), _mm_mul_pd(az, swhi));
+        let mut out = [0.0f64; 4];
+        _mm_storeu_pd(out.as_mut_ptr(), lo);
+        _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+        out
     }
 }
 
@@ -492,6 +532,34 @@ mod tests {
 
     fn norm2(q: [f32; 4]) -> f32 {
         super::norm2_pairwise_f32(q)
+    }
+
+    /// The f64 SIMD product equals the scalar reference bit for bit, specials included.
+    #[test]
+    fn product_f64_matches_scalar_bitwise() {
+        let specials = [0.0f64, -0.0, 1.0, -1.0, 0.5, 1e-310, -3e307, f64::INFINITY, f64::NAN, 7.25e-3];
+        let mut state = 0x6a09_e667_f3bc_c908u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            if state % 5 == 0 {
+                specials[(state >> 8) as usize % specials.len()]
+            } else {
+                ((state >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
+            }
+        };
+        for _ in 0..200_000 {
+            let a = [next(), next(), next(), next()];
+            let b = [next(), next(), next(), next()];
+            let simd = <f64 as SingleOps>::hamilton_product(a, b);
+            let scalar = hamilton_product_scalar(a, b);
+            for k in 0..4 {
+                let same =
+                    simd[k].to_bits() == scalar[k].to_bits() || (simd[k].is_nan() && scalar[k].is_nan());
+                assert!(same, "lane {k}: {a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
+            }
+        }
     }
 
     /// The SIMD product equals the scalar reference bit for bit, specials included.
