@@ -8,15 +8,22 @@
 //! ultraviolet: roll-pitch-yaw planes); the conversion cost does not depend on the order.
 
 use criterion::measurement::WallTime;
-use criterion::{black_box, BenchmarkGroup, Criterion};
+use criterion::{BenchmarkGroup, Criterion};
+// `std::hint::black_box`, not criterion 0.5's `black_box`: without criterion's nightly-only
+// `real_blackbox` feature that one is a `read_volatile` of the value, which reloads every result
+// with one load per field: one for glam's `__m128`-backed `Quat`, four for the `[f32; 4]`-shaped
+// quaternions of putar, nalgebra and cgmath (measured 0.2–0.4 ns of a 1.3–2.5 ns operation).
+// The std one forces each input and result through memory the same way for every library.
 use putar::{DMat3, DQuat, DVec3};
 use putar_benches::Rng;
+use std::hint::black_box;
 use std::time::Duration;
 
 const N: usize = 4096;
 
-/// One iteration runs the operation on all N inputs (each input and result black-boxed, so
-/// nothing is hoisted or vectorized across elements); the report divides by N.
+/// One iteration runs the operation on all N inputs (each input and result black-boxed with
+/// `std::hint::black_box`, so nothing is hoisted or vectorized across elements); the report
+/// divides by N.
 fn run<I, O>(g: &mut BenchmarkGroup<'_, WallTime>, lib: &str, inputs: Vec<I>, f: impl Fn(&I) -> O) {
     assert_eq!(inputs.len(), N);
     g.bench_function(lib, |b| {
