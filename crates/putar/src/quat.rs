@@ -417,9 +417,9 @@ impl<T: Real> Quaternion<T> {
     #[inline(always)]
     pub fn rotate(self, v: Vector3<T>) -> Vector3<T> {
         debug_assert!(self.is_normalized() || !self.is_finite(), "rotate: quaternion {self:?} is not unit");
-        let u = self.xyz();
-        let t = u.cross(v) * T::TWO;
-        v + t * self.w + u.cross(t)
+        // The scalar reference is `rotate_scalar`; f32 on x86-64 runs it in SSE.
+        let [x, y, z] = T::quat_rotate(self.to_array(), [v.x, v.y, v.z]);
+        Vector3::new(x, y, z)
     }
 
     /// Rotates by the inverse rotation q⁻¹ p q (unit q).
@@ -625,6 +625,16 @@ pub(crate) fn normalize_in_range_scalar<T: Real>(q: [T; 4]) -> Option<[T; 4]> {
     } else {
         None
     }
+}
+
+/// Rotation of `v` by the unit quaternion `q` on arrays, the reference of the SIMD form:
+/// t = 2 q.xyz × v; v' = (v + w t) + q.xyz × t.
+#[inline(always)]
+pub(crate) fn rotate_scalar<T: Real>(q: [T; 4], v: [T; 3]) -> [T; 3] {
+    let (u, v) = (Vector3::new(q[0], q[1], q[2]), Vector3::new(v[0], v[1], v[2]));
+    let t = u.cross(v) * T::TWO;
+    let r = v + t * q[3] + u.cross(t);
+    [r.x, r.y, r.z]
 }
 
 /// nlerp on `[x, y, z, w]` arrays, the reference of the SIMD form: `end` flipped when the dot

@@ -186,6 +186,12 @@ pub trait Real:
     fn quat_nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4] {
         crate::quat::nlerp_scalar(a, b, t)
     }
+    /// [`crate::Quaternion::rotate`] on arrays (`[x, y, z, w]`, `[x, y, z]`).
+    #[doc(hidden)]
+    #[inline(always)]
+    fn quat_rotate(q: [Self; 4], v: [Self; 3]) -> [Self; 3] {
+        crate::quat::rotate_scalar(q, v)
+    }
 }
 
 macro_rules! impl_real {
@@ -353,6 +359,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn quat_nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4] {
                 <$t as crate::simd::SingleOps>::nlerp(a, b, t)
+            }
+            #[inline(always)]
+            fn quat_rotate(q: [Self; 4], v: [Self; 3]) -> [Self; 3] {
+                <$t as crate::simd::SingleOps>::rotate(q, v)
             }
         }
     };

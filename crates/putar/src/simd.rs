@@ -17,6 +17,8 @@ pub(crate) trait SingleOps: Sized {
     fn normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
     /// nlerp (see `quat::nlerp_scalar`, the reference).
     fn nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4];
+    /// Vector rotation (see `quat::rotate_scalar`, the reference).
+    fn rotate(q: [Self; 4], v: [Self; 3]) -> [Self; 3];
     /// The from-to fast path (see `construct::from_to_fast_ref`), `None` for the careful path.
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
     /// `if x < y { a } else { b }`, branch-free.
@@ -69,6 +71,10 @@ impl SingleOps for f64 {
     #[inline(always)]
     fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
         crate::quat::nlerp_scalar(a, b, t)
+    }
+    #[inline(always)]
+    fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
+        crate::quat::rotate_scalar(q, v)
     }
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
@@ -235,6 +241,10 @@ impl SingleOps for f32 {
         crate::quat::nlerp_scalar(a, b, t)
     }
     #[inline(always)]
+    fn rotate(q: [f32; 4], v: [f32; 3]) -> [f32; 3] {
+        crate::quat::rotate_scalar(q, v)
+    }
+    #[inline(always)]
     fn from_to_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         from_to_fast_f32(a, b)
     }
@@ -329,6 +339,32 @@ impl SingleOps for f32 {
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), normalize_m128(l));
             out
+        }
+    }
+
+    /// The reference's operations lane for lane: a × b as (a·b.yzx − a.yzx·b).yzx (the same
+    /// products and differences per lane as the scalar cross product, 3 shuffles instead of
+    /// 4), ×2 as t + t (exact either way), then (v + w·t) + u × t. Lane 3 is don't-care.
+    #[inline(always)]
+    fn rotate(q: [f32; 4], v: [f32; 3]) -> [f32; 3] {
+        // SAFETY: SSE is x86-64 baseline; `q` and `out` are 16 bytes, the load and the store
+        // are unaligned.
+        unsafe {
+            use core::arch::x86_64::*;
+            const YZX: i32 = 0b11_00_10_01;
+            let u = _mm_loadu_ps(q.as_ptr());
+            let vv = _mm_set_ps(0.0, v[2], v[1], v[0]);
+            let u_yzx = _mm_shuffle_ps::<YZX>(u, u);
+            let c = _mm_sub_ps(_mm_mul_ps(u, _mm_shuffle_ps::<YZX>(vv, vv)), _mm_mul_ps(u_yzx, vv));
+            let c = _mm_shuffle_ps::<YZX>(c, c);
+            let t = _mm_add_ps(c, c);
+            let w = _mm_shuffle_ps::<0xFF>(u, u);
+            let d = _mm_sub_ps(_mm_mul_ps(u, _mm_shuffle_ps::<YZX>(t, t)), _mm_mul_ps(u_yzx, t));
+            let d = _mm_shuffle_ps::<YZX>(d, d);
+            let r = _mm_add_ps(_mm_add_ps(vv, _mm_mul_ps(t, w)), d);
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), r);
+            [out[0], out[1], out[2]]
         }
     }
 
@@ -532,6 +568,41 @@ mod tests {
 
     fn norm2(q: [f32; 4]) -> f32 {
         super::norm2_pairwise_f32(q)
+    }
+
+    /// The SIMD vector rotation equals the scalar reference bit for bit (unit, non-unit and
+    /// non-finite quaternions, vectors of magnitudes 1e-20 … 1e20, signed zeros).
+    #[test]
+    fn rotate_matches_reference_bitwise() {
+        use crate::quat::rotate_scalar;
+        let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, f32::INFINITY, f32::NAN];
+        let mut state = 0x3c6e_f372_fe94_f82bu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for i in 0..200_000 {
+            let mut unit = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+            let mut q = [unit(), unit(), unit(), unit()];
+            let n = q.iter().map(|x| x * x).sum::<f32>().sqrt();
+            if i % 3 != 0 {
+                q = q.map(|x| x / n);
+            }
+            let s = f32::from_bits((((i as u32 * 2_654_435_761) >> 8) % 133 + 60) << 23); // 2^-67…2^65
+            let mut v = [unit() * s, unit() * s, unit() * s];
+            if i % 101 == 0 {
+                let k = next() as usize;
+                v[k % 3] = specials[(k >> 8) % specials.len()];
+                q[(k >> 4) % 4] = specials[(k >> 12) % specials.len()];
+            }
+            let (got, want) = (<f32 as SingleOps>::rotate(q, v), rotate_scalar(q, v));
+            for k in 0..3 {
+                let same = got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan());
+                assert!(same, "rotate({q:?}, {v:?}): {got:?}, reference {want:?}");
+            }
+        }
     }
 
     /// The f64 SIMD product equals the scalar reference bit for bit, specials included.
