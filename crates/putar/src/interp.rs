@@ -14,7 +14,8 @@ fn dot_pairs<T: Real>(a: Quaternion<T>, b: Quaternion<T>) -> T {
 
 impl<T: Real> Quaternion<T> {
     /// Normalized linear interpolation along the shortest path (flips `end` when the dot
-    /// product is negative). Cheap, and the same curve as slerp with a distorted speed.
+    /// product is negative, or −0: the tie where both ways are equally short). Cheap, and the
+    /// same curve as slerp with a distorted speed.
     ///
     /// ```
     /// use putar::DQuat;
