@@ -14,7 +14,8 @@ fn dot_pairs<T: Real>(a: Quaternion<T>, b: Quaternion<T>) -> T {
 
 impl<T: Real> Quaternion<T> {
     /// Normalized linear interpolation along the shortest path (flips `end` when the dot
-    /// product is negative). Cheap, and the same curve as slerp with a distorted speed.
+    /// product is negative, or −0: the tie where both ways are equally short). Cheap, and the
+    /// same curve as slerp with a distorted speed.
     ///
     /// ```
     /// use putar::DQuat;
@@ -23,10 +24,8 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn nlerp(self, end: Self, t: T) -> Self {
-        // A branch, not a ±1 multiplier: predicted on coherent (or the benchmark's repeated)
-        // inputs, where the multiplier measured ~15% slower for lengthening the dependency chain.
-        let end = if self.dot(end) < T::ZERO { -end } else { end };
-        self.lerp(end, t).normalize()
+        // The scalar reference is `quat::nlerp_scalar`; f32 on x86-64 runs it in SSE.
+        Self::from_array(T::quat_nlerp(self.to_array(), end.to_array(), t))
     }
 
     /// Spherical linear interpolation along the shortest path (the paper's

@@ -15,6 +15,10 @@ pub(crate) trait SingleOps: Sized {
     fn inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
     /// q / ‖q‖, or `None` as for [`SingleOps::inverse_in_range`].
     fn normalize_in_range(q: [Self; 4]) -> Option<[Self; 4]>;
+    /// nlerp (see `quat::nlerp_scalar`, the reference).
+    fn nlerp(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4];
+    /// Vector rotation (see `quat::rotate_scalar`, the reference).
+    fn rotate(q: [Self; 4], v: [Self; 3]) -> [Self; 3];
     /// The from-to fast path (see `construct::from_to_fast_ref`), `None` for the careful path.
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
     /// `if x < y { a } else { b }`, branch-free.
@@ -245,7 +249,14 @@ macro_rules! select_lt_sse {
 impl SingleOps for f64 {
     #[inline(always)]
     fn hamilton_product(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-        crate::quat::hamilton_product_scalar(a, b)
+        #[cfg(target_arch = "x86_64")]
+        {
+            hamilton_product_f64_sse2(a, b)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            crate::quat::hamilton_product_scalar(a, b)
+        }
     }
     #[inline(always)]
     fn inverse_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
@@ -254,6 +265,14 @@ impl SingleOps for f64 {
     #[inline(always)]
     fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
         crate::quat::normalize_in_range_scalar(q)
+    }
+    #[inline(always)]
+    fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        crate::quat::nlerp_scalar(a, b, t)
+    }
+    #[inline(always)]
+    fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
+        crate::quat::rotate_scalar(q, v)
     }
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
@@ -280,6 +299,39 @@ impl SingleOps for f64 {
         {
             crate::real::select(x < y, a, b)
         }
+    }
+}
+
+/// The f64 Hamilton product in two SSE2 registers per quaternion, lo = (x, y), hi = (z, w):
+/// r.lo = ((aw·b.lo + (ax, −ax)·(bw, bz)) + ay·b.hi) − (az, −az)·(by, bx) and
+/// r.hi = ((aw·b.hi + (ax, −ax)·(by, bx)) − ay·b.lo) + (az, −az)·(bw, bz), which is the scalar
+/// formula's terms in its order with its signs (x − (−y) = x + y exactly), so the result is bit
+/// for bit the reference's, in 22 vector operations (the compiler's vectorization of the scalar
+/// form takes about 35).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn hamilton_product_f64_sse2(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    // SAFETY: SSE2 is x86-64 baseline; `a`, `b` and `out` are 32 bytes each, the loads and
+    // stores are unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let (alo, ahi) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(a.as_ptr().add(2)));
+        let (blo, bhi) = (_mm_loadu_pd(b.as_ptr()), _mm_loadu_pd(b.as_ptr().add(2)));
+        let sign = _mm_set_pd(-0.0, 0.0); // (+0, −0): flips the high lane
+        let ax = _mm_xor_pd(_mm_unpacklo_pd(alo, alo), sign);
+        let ay = _mm_unpackhi_pd(alo, alo);
+        let az = _mm_xor_pd(_mm_unpacklo_pd(ahi, ahi), sign);
+        let aw = _mm_unpackhi_pd(ahi, ahi);
+        let swlo = _mm_shuffle_pd::<0b01>(blo, blo); // (by, bx)
+        let swhi = _mm_shuffle_pd::<0b01>(bhi, bhi); // (bw, bz)
+        let lo = _mm_add_pd(_mm_mul_pd(aw, blo), _mm_mul_pd(ax, swhi));
+        let lo = _mm_sub_pd(_mm_add_pd(lo, _mm_mul_pd(ay, bhi)), _mm_mul_pd(az, swlo));
+        let hi = _mm_add_pd(_mm_mul_pd(aw, bhi), _mm_mul_pd(ax, swlo));
+        let hi = _mm_add_pd(_mm_sub_pd(hi, _mm_mul_pd(ay, blo)), _mm_mul_pd(az, swhi));
+        let mut out = [0.0f64; 4];
+        _mm_storeu_pd(out.as_mut_ptr(), lo);
+        _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+        out
     }
 }
 
@@ -383,6 +435,14 @@ impl SingleOps for f32 {
         normalize_in_range_f32_ref(q)
     }
     #[inline(always)]
+    fn nlerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+        crate::quat::nlerp_scalar(a, b, t)
+    }
+    #[inline(always)]
+    fn rotate(q: [f32; 4], v: [f32; 3]) -> [f32; 3] {
+        crate::quat::rotate_scalar(q, v)
+    }
+    #[inline(always)]
     fn from_to_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         from_to_fast_f32(a, b)
     }
@@ -411,30 +471,33 @@ fn norm2_splat(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
 impl SingleOps for f32 {
     /// r = aw·b + ax·(bw, −bz, by, −bx) + ay·(bz, bw, −bx, −by) + az·(−by, bx, bw, −bz), summed
     /// left to right exactly as the scalar formula does (x·(−y) = −(x·y) in IEEE arithmetic).
+    /// The signs come from two flipped inputs, ā = (−ax, −ay, −az, aw) and
+    /// b' = (bx, −by, −bz, bw), picked up by the shuffles: ax·(bw, −bz, by, −bx) is
+    /// (ax, ax, −ax, −ax)·(bw, −bz, −by, bx), and so on. Two sign flips instead of three
+    /// (16 vector operations, not 17: the kernel is bound by them).
     #[inline(always)]
     fn hamilton_product(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
         // SAFETY: SSE is part of the x86-64 baseline, so every intrinsic here is available on
-        // any CPU this code runs on; `out` is 16 writable bytes and the store is unaligned.
+        // any CPU this code runs on; `a`, `b` and `out` are 16 bytes each and the loads and
+        // the store are unaligned.
         unsafe {
             use core::arch::x86_64::*;
-            let va = _mm_set_ps(a[3], a[2], a[1], a[0]);
-            let vb = _mm_set_ps(b[3], b[2], b[1], b[0]);
+            let va = _mm_loadu_ps(a.as_ptr());
+            let vb = _mm_loadu_ps(b.as_ptr());
+            let ca = _mm_xor_ps(va, _mm_set_ps(0.0, -0.0, -0.0, -0.0)); // ā
+            let bs = _mm_xor_ps(vb, _mm_set_ps(0.0, -0.0, -0.0, 0.0)); // b'
+                                                                       // Lane order of _MM_SHUFFLE(d, c, b, a): result = (x[a], x[b], y[c], y[d]).
             let aw = _mm_shuffle_ps::<0xFF>(va, va);
-            let ax = _mm_shuffle_ps::<0x00>(va, va);
-            let ay = _mm_shuffle_ps::<0x55>(va, va);
+            let ax = _mm_shuffle_ps::<0x00>(va, ca); // (ax, ax, −ax, −ax)
+            let ay = _mm_shuffle_ps::<0x55>(va, ca); // (ay, ay, −ay, −ay)
             let az = _mm_shuffle_ps::<0xAA>(va, va);
-            // Lane order of _MM_SHUFFLE(d, c, b, a): result = (v[a], v[b], v[c], v[d]).
-            let b1 = _mm_shuffle_ps::<0b00_01_10_11>(vb, vb); // (bw, bz, by, bx)
+            let b1 = _mm_shuffle_ps::<0b00_01_10_11>(bs, bs); // (bw, −bz, −by, bx)
             let b2 = _mm_shuffle_ps::<0b01_00_11_10>(vb, vb); // (bz, bw, bx, by)
-            let b3 = _mm_shuffle_ps::<0b10_11_00_01>(vb, vb); // (by, bx, bw, bz)
-            let sign = |x: f32, y: f32, z: f32, w: f32| _mm_set_ps(w, z, y, x);
-            let s1 = sign(0.0, -0.0, 0.0, -0.0);
-            let s2 = sign(0.0, 0.0, -0.0, -0.0);
-            let s3 = sign(-0.0, 0.0, 0.0, -0.0);
+            let b3 = _mm_shuffle_ps::<0b10_11_00_01>(bs, bs); // (−by, bx, bw, −bz)
             let t0 = _mm_mul_ps(aw, vb);
-            let t1 = _mm_xor_ps(_mm_mul_ps(ax, b1), s1);
-            let t2 = _mm_xor_ps(_mm_mul_ps(ay, b2), s2);
-            let t3 = _mm_xor_ps(_mm_mul_ps(az, b3), s3);
+            let t1 = _mm_mul_ps(ax, b1);
+            let t2 = _mm_mul_ps(ay, b2);
+            let t3 = _mm_mul_ps(az, b3);
             let r = _mm_add_ps(_mm_add_ps(_mm_add_ps(t0, t1), t2), t3);
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), r);
@@ -450,6 +513,57 @@ impl SingleOps for f32 {
     #[inline(always)]
     fn normalize_in_range(q: [f32; 4]) -> Option<[f32; 4]> {
         Some(quat_normalize_sse(q))
+    }
+
+    /// The reference's operations lane for lane, with the flip as the dot product's sign bit
+    /// xored into `b` instead of a branch (the benchmark's random pairs flip half the time),
+    /// and the dot summed pairwise, (x x' + y y') + (z z' + w w'), which only decides the
+    /// flip: the two orders can disagree on the sign only when the dot is within rounding of
+    /// zero, where both hemispheres are equally short.
+    #[inline(always)]
+    fn nlerp(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+        // SAFETY: SSE is x86-64 baseline; `a`, `b` and `out` are 16 bytes each, the loads and
+        // the store are unaligned.
+        unsafe {
+            use core::arch::x86_64::*;
+            let va = _mm_loadu_ps(a.as_ptr());
+            let vb = _mm_loadu_ps(b.as_ptr());
+            let p = _mm_mul_ps(va, vb);
+            let s = _mm_add_ps(p, _mm_shuffle_ps::<0b10_11_00_01>(p, p));
+            let d = _mm_add_ps(s, _mm_shuffle_ps::<0b01_00_11_10>(s, s));
+            // The sign bit of d in every lane: −b where d has its sign bit set.
+            let e = _mm_xor_ps(vb, _mm_and_ps(d, _mm_set1_ps(-0.0)));
+            let l = _mm_add_ps(va, _mm_mul_ps(_mm_sub_ps(e, va), _mm_set1_ps(t)));
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), normalize_m128(l));
+            out
+        }
+    }
+
+    /// The reference's operations lane for lane: a × b as (a·b.yzx − a.yzx·b).yzx (the same
+    /// products and differences per lane as the scalar cross product, 3 shuffles instead of
+    /// 4), ×2 as t + t (exact either way), then (v + w·t) + u × t. Lane 3 is don't-care.
+    #[inline(always)]
+    fn rotate(q: [f32; 4], v: [f32; 3]) -> [f32; 3] {
+        // SAFETY: SSE is x86-64 baseline; `q` and `out` are 16 bytes, the load and the store
+        // are unaligned.
+        unsafe {
+            use core::arch::x86_64::*;
+            const YZX: i32 = 0b11_00_10_01;
+            let u = _mm_loadu_ps(q.as_ptr());
+            let vv = _mm_set_ps(0.0, v[2], v[1], v[0]);
+            let u_yzx = _mm_shuffle_ps::<YZX>(u, u);
+            let c = _mm_sub_ps(_mm_mul_ps(u, _mm_shuffle_ps::<YZX>(vv, vv)), _mm_mul_ps(u_yzx, vv));
+            let c = _mm_shuffle_ps::<YZX>(c, c);
+            let t = _mm_add_ps(c, c);
+            let w = _mm_shuffle_ps::<0xFF>(u, u);
+            let d = _mm_sub_ps(_mm_mul_ps(u, _mm_shuffle_ps::<YZX>(t, t)), _mm_mul_ps(u_yzx, t));
+            let d = _mm_shuffle_ps::<YZX>(d, d);
+            let r = _mm_add_ps(_mm_add_ps(vv, _mm_mul_ps(t, w)), d);
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), r);
+            [out[0], out[1], out[2]]
+        }
     }
 
     #[inline(always)]
@@ -504,13 +618,25 @@ fn quat_normalize_sse(q: [f32; 4]) -> [f32; 4] {
     // SAFETY: as in `quat_inverse_sse`.
     unsafe {
         use core::arch::x86_64::*;
-        let v = _mm_loadu_ps(q.as_ptr());
-        let n2 = norm2_splat(v);
-        let r =
-            if in_range_f32(_mm_cvtss_f32(n2)) { _mm_div_ps(v, _mm_sqrt_ps(n2)) } else { normalize_cold(v) };
         let mut out = [0.0f32; 4];
-        _mm_storeu_ps(out.as_mut_ptr(), r);
+        _mm_storeu_ps(out.as_mut_ptr(), normalize_m128(_mm_loadu_ps(q.as_ptr())));
         out
+    }
+}
+
+/// [`quat_normalize_sse`] on a register.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn normalize_m128(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    // SAFETY: SSE is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        let n2 = norm2_splat(v);
+        if in_range_f32(_mm_cvtss_f32(n2)) {
+            _mm_div_ps(v, _mm_sqrt_ps(n2))
+        } else {
+            normalize_cold(v)
+        }
     }
 }
 
@@ -640,6 +766,119 @@ mod tests {
             }
         }
         assert!(hot > 10_000 && cold > 10_000, "hot {hot}, cold {cold}: both paths must be exercised");
+    }
+
+    /// The SIMD nlerp equals the scalar reference bit for bit (flipped and unflipped pairs,
+    /// tiny and huge norms that take the cold path, NaN), except where the two dot-product
+    /// orders disagree on the sign, which the test requires to be within rounding of zero.
+    #[test]
+    fn nlerp_matches_reference_bitwise() {
+        use crate::quat::nlerp_scalar;
+        let mut state = 0x1234_5678_9abc_def1u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut flipped, mut cold, mut disagree) = (0, 0, 0);
+        for i in 0..200_000 {
+            let mut unit = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+            let scale = match i % 10 {
+                0 => 1e-20,
+                1 => 3e18,
+                _ => 1.0,
+            };
+            let mut a = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+            let b = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+            if i % 997 == 0 {
+                a[2] = f32::NAN;
+            }
+            let t = unit() * 0.75 + 0.5;
+            let want = nlerp_scalar(a, b, t);
+            let got = <f32 as SingleOps>::nlerp(a, b, t);
+            let d_seq = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+            let d_pair = (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
+            if d_seq.is_sign_negative() != d_pair.is_sign_negative() {
+                let m: f32 = (0..4).map(|k| (a[k] * b[k]).abs()).sum();
+                assert!(d_seq.abs() <= 4.0 * f32::EPSILON * m, "{a:?} {b:?}: dots {d_seq} {d_pair}");
+                disagree += 1;
+                continue;
+            }
+            assert!(same_bits(got, want), "nlerp({a:?}, {b:?}, {t}): {got:?}, reference {want:?}");
+            flipped += d_seq.is_sign_negative() as u32;
+            let l: [f32; 4] = core::array::from_fn(|k| a[k] + (b[k] - a[k]) * t);
+            cold += !super::in_range_f32(norm2(l)) as u32;
+        }
+        assert!(flipped > 50_000 && cold > 20_000, "flipped {flipped}, cold {cold}: paths not exercised");
+        assert!(disagree < 100, "{disagree} sign disagreements");
+    }
+
+    fn norm2(q: [f32; 4]) -> f32 {
+        super::norm2_pairwise_f32(q)
+    }
+
+    /// The SIMD vector rotation equals the scalar reference bit for bit (unit, non-unit and
+    /// non-finite quaternions, vectors of magnitudes 1e-20 … 1e20, signed zeros).
+    #[test]
+    fn rotate_matches_reference_bitwise() {
+        use crate::quat::rotate_scalar;
+        let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, f32::INFINITY, f32::NAN];
+        let mut state = 0x3c6e_f372_fe94_f82bu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for i in 0..200_000 {
+            let mut unit = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+            let mut q = [unit(), unit(), unit(), unit()];
+            let n = q.iter().map(|x| x * x).sum::<f32>().sqrt();
+            if i % 3 != 0 {
+                q = q.map(|x| x / n);
+            }
+            let s = f32::from_bits((((i as u32 * 2_654_435_761) >> 8) % 133 + 60) << 23); // 2^-67…2^65
+            let mut v = [unit() * s, unit() * s, unit() * s];
+            if i % 101 == 0 {
+                let k = next() as usize;
+                v[k % 3] = specials[(k >> 8) % specials.len()];
+                q[(k >> 4) % 4] = specials[(k >> 12) % specials.len()];
+            }
+            let (got, want) = (<f32 as SingleOps>::rotate(q, v), rotate_scalar(q, v));
+            for k in 0..3 {
+                let same = got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan());
+                assert!(same, "rotate({q:?}, {v:?}): {got:?}, reference {want:?}");
+            }
+        }
+    }
+
+    /// The f64 SIMD product equals the scalar reference bit for bit, specials included.
+    #[test]
+    fn product_f64_matches_scalar_bitwise() {
+        let specials = [0.0f64, -0.0, 1.0, -1.0, 0.5, 1e-310, -3e307, f64::INFINITY, f64::NAN, 7.25e-3];
+        let mut state = 0x6a09_e667_f3bc_c908u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            if state % 5 == 0 {
+                specials[(state >> 8) as usize % specials.len()]
+            } else {
+                ((state >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
+            }
+        };
+        for _ in 0..200_000 {
+            let a = [next(), next(), next(), next()];
+            let b = [next(), next(), next(), next()];
+            let simd = <f64 as SingleOps>::hamilton_product(a, b);
+            let scalar = hamilton_product_scalar(a, b);
+            for k in 0..4 {
+                let same =
+                    simd[k].to_bits() == scalar[k].to_bits() || (simd[k].is_nan() && scalar[k].is_nan());
+                assert!(same, "lane {k}: {a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
+            }
+        }
     }
 
     /// The SIMD product equals the scalar reference bit for bit, specials included.
