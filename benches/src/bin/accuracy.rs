@@ -406,7 +406,10 @@ fn main() {
         if lib == "putar fast slerp" {
             return None;
         }
-        let reference = DQuat::from_mat3(mm);
+        // The f32-rounded matrices are a little off orthonormal, so each library's formula
+        // lands on a slightly different rotation; the nearest rotation (polar factor) is the
+        // one reference that favours no library's case choice.
+        let reference = DQuat::from_mat3_nearest(mm).ok()?;
         let r = match lib {
             "putar" => putar::Quat::from_mat3(&mm.cast()).cast(),
             "glam" => from_glam(glam::Quat::from_mat3(&glam_m(mm))),

@@ -409,12 +409,24 @@ fn main() {
         }
     }
 
+    // DESIGN.md: fast slerp at a third of exact slerp's cost or less.
+    for prec in ["f32", "f64"] {
+        if let Some(g) = res.get(&format!("single_{prec}/fast_slerp")) {
+            if let (Some(f), Some(e)) = (g.get("putar_fast"), g.get("putar_exact")) {
+                let speed = e.per_element() / f.per_element();
+                targets.push(format!(
+                    "- {} single {prec} `slerp_fast` ≥ 3× the speed of exact `slerp`: {speed:.2}×",
+                    if speed >= 3.0 { "PASS" } else { "FAIL" }
+                ));
+            }
+        }
+    }
     let _ = writeln!(md, "## Targets\n");
     let _ = writeln!(
         md,
         "Single operations: no slower than glam, faster than nalgebra and cgmath (only failures listed). \
          Batch: ≥ 2× the fastest peer loop at 1,024 elements, ≥ 80% of copy bandwidth at 16M \
-         (against the copy on as many threads as putar used).\n"
+         (against the copy on as many threads as putar used). Fast slerp: ≥ 3× the speed of exact slerp.\n"
     );
     if targets.iter().all(|t| t.starts_with("- PASS")) {
         let _ = writeln!(md, "All single-operation rows meet their targets.\n");
