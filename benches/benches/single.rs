@@ -225,6 +225,18 @@ macro_rules! body {
             });
             gr.finish();
 
+            // The unit-vector contract (both inputs unit): glam's `from_rotation_arc` and
+            // ultraviolet's `from_rotation_between` require it; putar's `from_unit_vectors`.
+            let mut gr = g(c, "from_unit_vectors");
+            run(&mut gr, "putar", zip(map(&d.u, pv), map(&d.w, pv)), |(a, b)| {
+                putar::Quaternion::from_unit_vectors(*a, *b)
+            });
+            run(&mut gr, "glam", zip(map(&d.u, gv), map(&d.w, gv)), |(a, b)| GQ::from_rotation_arc(*a, *b));
+            run(&mut gr, "ultraviolet", zip(map(&d.u, uv), map(&d.w, uv)), |(a, b)| {
+                UR::from_rotation_between(*a, *b)
+            });
+            gr.finish();
+
             let angs: Vec<S> = map(&d.ang, |a| a as S);
             let mut gr = g(c, "from_axis_angle");
             run(&mut gr, "putar", zip(map(&d.u, pv), angs.clone()), |(a, t)| {

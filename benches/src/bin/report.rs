@@ -88,7 +88,7 @@ fn cpu_model() -> String {
 }
 
 const SINGLE_PEERS: [&str; 4] = ["glam", "nalgebra", "cgmath", "ultraviolet"];
-const SINGLE_OPS: [&str; 14] = [
+const SINGLE_OPS: [&str; 15] = [
     "product",
     "rotate_vector",
     "inverse",
@@ -100,6 +100,7 @@ const SINGLE_OPS: [&str; 14] = [
     "from_euler",
     "to_euler",
     "from_to",
+    "from_unit_vectors",
     "from_axis_angle",
     "to_axis_angle",
     "fast_slerp",

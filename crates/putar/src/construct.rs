@@ -125,6 +125,26 @@ pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]>
     Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(|x| x as f32))
 }
 
+/// The hot path of [`Quaternion::from_unit_vectors`]: q = (a×b, 1 + a·b) / √(2(1 + a·b)),
+/// using |(a×b, 1 + a·b)|² = |a|²|b|² + 2a·b + 1 = 2(1 + a·b) for unit a, b (Lagrange), so one
+/// square root and one division and no summing of q's squares. f32 input is computed in f64
+/// (products of f32 values are exact there, so the only error is the final rounding); f64 in
+/// f64, where 1 + a·b ≥ 0.01 amplifies the rounding of a·b by at most tan(θ/2) ≈ 14. `None`
+/// below a·b = −0.99 (about 171.9° apart) or for NaN: the careful from-to path.
+#[inline(always)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 forms in simd.rs
+pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
+    let (a, b) = (a.map(T::to_f64), b.map(T::to_f64));
+    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let d = (a[0] * b[0] + a[2] * b[2]) + a[1] * b[1];
+    if !(d >= FROM_TO_CAREFUL_COS) {
+        return None;
+    }
+    let w = 1.0 + d;
+    let inv = 1.0 / Real::sqrt(w + w);
+    Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(T::from_f64))
+}
+
 /// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
 /// the inlined fast path never has to spill its inputs to the stack for this (rare) call.
 #[cold]
@@ -217,6 +237,38 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
         match T::from_to_fast(from.to_array(), to.to_array()) {
+            Some(q) => Self::from_array(q),
+            None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
+        }
+    }
+
+    /// The shortest rotation taking the unit vector `from` to the unit vector `to` (three.js's
+    /// `setFromUnitVectors`; the contract of glam's `from_rotation_arc`): the fast form of
+    /// [`Quaternion::from_to_rotation`] for directions that are already normalised.
+    ///
+    /// Precondition: both vectors unit length (checked by `debug_assert!` only). The result is
+    /// then unit to within the inputs' deviation from unit length. Equal vectors give the
+    /// identity; exactly opposite vectors a 180° turn about `from.any_orthonormal()`. The common
+    /// case is q = (a×b, 1 + a·b) / √(2(1 + a·b)) (one square root, one division; f32 input is
+    /// computed in f64); vectors more than about 172° apart take the careful path of
+    /// [`Quaternion::from_to_rotation`], so near-opposite vectors keep their accuracy.
+    ///
+    /// ```
+    /// use putar::{Quat, Vec3};
+    /// let q = Quat::from_unit_vectors(Vec3::X, Vec3::Y);
+    /// assert!((q * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
+    /// assert!((q.angle() - core::f32::consts::FRAC_PI_2).abs() < 1e-6);
+    /// assert_eq!(Quat::from_unit_vectors(Vec3::Z, Vec3::Z), Quat::IDENTITY);
+    /// let flip = Quat::from_unit_vectors(Vec3::X, -Vec3::X);
+    /// assert!((flip * Vec3::X).abs_diff_eq(-Vec3::X, 1e-6));
+    /// ```
+    #[inline]
+    pub fn from_unit_vectors(from: Vector3<T>, to: Vector3<T>) -> Self {
+        debug_assert!(
+            (from.is_normalized() && to.is_normalized()) || !(from.is_finite() && to.is_finite()),
+            "from_unit_vectors: {from:?} or {to:?} is not unit"
+        );
+        match T::from_unit_fast(from.to_array(), to.to_array()) {
             Some(q) => Self::from_array(q),
             None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
         }

@@ -167,6 +167,13 @@ pub trait Real:
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
         crate::construct::from_to_fast_ref(a, b)
     }
+    /// The hot path of [`crate::Quaternion::from_unit_vectors`] (same shapes as
+    /// [`Real::from_to_fast`]), or `None` for the careful path.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn from_unit_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
+        crate::construct::from_unit_fast_ref(a, b)
+    }
     /// The hot path of [`crate::Quaternion::inverse`]: q̄/‖q‖², or `None` when ‖q‖² is
     /// outside the range where it neither overflows nor underflows (then the caller rescales).
     #[doc(hidden)]
@@ -347,6 +354,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
                 <$t as crate::simd::SingleOps>::from_to_fast(a, b)
+            }
+            #[inline(always)]
+            fn from_unit_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]> {
+                <$t as crate::simd::SingleOps>::from_unit_fast(a, b)
             }
             #[inline(always)]
             fn quat_inverse_in_range(q: [Self; 4]) -> Option<[Self; 4]> {

@@ -21,6 +21,9 @@ pub(crate) trait SingleOps: Sized {
     fn rotate(q: [Self; 4], v: [Self; 3]) -> [Self; 3];
     /// The from-to fast path (see `construct::from_to_fast_ref`), `None` for the careful path.
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
+    /// The unit-vector from-to fast path (see `construct::from_unit_fast_ref`), `None` for the
+    /// careful path.
+    fn from_unit_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
     /// `if x < y { a } else { b }`, branch-free.
     fn select_lt(x: Self, y: Self, a: Self, b: Self) -> Self;
 }
@@ -135,6 +138,97 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
         Some(out)
     }
+}
+
+/// The SSE2 form of `construct::from_unit_fast_ref` (f32 input, f64 arithmetic): the same
+/// operations in the same order, so the same bits. The halves of the result are stored as
+/// whole registers (a scalar store pattern makes the caller's 16-byte reload miss store
+/// forwarding).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    // SAFETY: SSE2 is x86-64 baseline; the loads read 8 bytes at a[0..2] / b[0..2] and 4 at
+    // a[2] / b[2], all inside the arrays; the store writes the 16 bytes of `out`; all unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let a01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
+        let b01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(b.as_ptr() as *const f64)));
+        let a2 = _mm_cvtps_pd(_mm_load_ss(&a[2]));
+        let b2 = _mm_cvtps_pd(_mm_load_ss(&b[2]));
+        // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
+        );
+        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
+        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        let ab = _mm_mul_pd(a01, b01);
+        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
+        if !(_mm_cvtsd_f64(d) >= crate::construct::FROM_TO_CAREFUL_COS) {
+            return None;
+        }
+        let one = _mm_set_sd(1.0);
+        let w = _mm_add_sd(one, d);
+        let n = _mm_sqrt_sd(w, _mm_add_sd(w, w));
+        let inv = _mm_div_sd(one, n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_cvtpd_ps(_mm_mul_pd(cxy, inv));
+        let hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_unpacklo_pd(cz, w), inv));
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(lo, hi));
+        Some(out)
+    }
+}
+
+/// The SSE2 form of `construct::from_unit_fast_ref` for f64: the same operations in the same
+/// order, so the same bits, with the result stored as two whole registers (see
+/// `from_unit_fast_f32`).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+    // SAFETY: SSE2 is x86-64 baseline; the loads read a[0..2], a[2], b[0..2], b[2], inside the
+    // arrays; the stores write out[0..2] and out[2..4]; all unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let a01 = _mm_loadu_pd(a.as_ptr());
+        let b01 = _mm_loadu_pd(b.as_ptr());
+        let a2 = _mm_load_sd(&a[2]);
+        let b2 = _mm_load_sd(&b[2]);
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
+        );
+        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
+        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        let ab = _mm_mul_pd(a01, b01);
+        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
+        if !(_mm_cvtsd_f64(d) >= crate::construct::FROM_TO_CAREFUL_COS) {
+            return None;
+        }
+        let one = _mm_set_sd(1.0);
+        let w = _mm_add_sd(one, d);
+        let n = _mm_sqrt_sd(w, _mm_add_sd(w, w));
+        let inv = _mm_div_sd(one, n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_mul_pd(cxy, inv);
+        let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, w), inv);
+        let mut out = [0.0f64; 4];
+        _mm_storeu_pd(out.as_mut_ptr(), lo);
+        _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+        Some(out)
+    }
+}
+
+/// Off x86-64 both precisions run the reference.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    crate::construct::from_unit_fast_ref(a, b)
+}
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+    crate::construct::from_unit_fast_ref(a, b)
 }
 
 /// The SSE2 f32 from-to equals its scalar reference bit for bit.
@@ -277,6 +371,10 @@ impl SingleOps for f64 {
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         from_to_fast_f64(a, b)
+    }
+    #[inline(always)]
+    fn from_unit_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+        from_unit_fast_f64(a, b)
     }
     #[inline(always)]
     fn select_lt(x: f64, y: f64, a: f64, b: f64) -> f64 {
@@ -447,6 +545,10 @@ impl SingleOps for f32 {
         from_to_fast_f32(a, b)
     }
     #[inline(always)]
+    fn from_unit_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+        from_unit_fast_f32(a, b)
+    }
+    #[inline(always)]
     fn select_lt(x: f32, y: f32, a: f32, b: f32) -> f32 {
         crate::real::select(x < y, a, b)
     }
@@ -585,6 +687,10 @@ impl SingleOps for f32 {
     #[inline(always)]
     fn from_to_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         from_to_fast_f32(a, b)
+    }
+    #[inline(always)]
+    fn from_unit_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+        from_unit_fast_f32(a, b)
     }
 }
 
