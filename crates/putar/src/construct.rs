@@ -125,23 +125,31 @@ pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]>
     Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(|x| x as f32))
 }
 
-/// The hot path of [`Quaternion::from_unit_vectors`]: q = (a×b, 1 + a·b) / √(2(1 + a·b)),
-/// using |(a×b, 1 + a·b)|² = |a|²|b|² + 2a·b + 1 = 2(1 + a·b) for unit a, b (Lagrange), so one
-/// square root and one division and no summing of q's squares. f32 input is computed in f64
-/// (products of f32 values are exact there, so the only error is the final rounding); f64 in
-/// f64, where 1 + a·b ≥ 0.01 amplifies the rounding of a·b by at most tan(θ/2) ≈ 14. `None`
+/// The hot path of [`Quaternion::from_unit_vectors`]: q = (a×b, w) / √(s·w) with
+/// s = |a|² + |b|² and w = s/2 + a·b. For unit a, b that is (a×b, 1 + a·b) / √(2(1 + a·b));
+/// using s/2 for |a||b| (exact to second order in the inputs' deviation from unit length:
+/// √(xy) − (x + y)/2 = −(√x − √y)²/2) keeps the rounding of unit-to-f32 inputs (|a|² = 1 ± 1e-7)
+/// from being amplified by 1/(1 + a·b) (measured 3e-6 rad near a·b = −0.99 with 1 + a·b), at
+/// the cost of two dot products that run alongside a·b. |q|² = s·w − (|a|² − |b|²)²/4, so
+/// f32 (computed in f64) needs no summing of q's squares; f64 sums them (see below). One
+/// square root and one division either way. f32 input is computed in
+/// f64 (products of f32 values are exact there; the only error is the final rounding). `None`
 /// below a·b = −0.99 (about 171.9° apart) or for NaN: the careful from-to path.
 #[inline(always)]
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 forms in simd.rs
 pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
     let (a, b) = (a.map(T::to_f64), b.map(T::to_f64));
     let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-    let d = (a[0] * b[0] + a[2] * b[2]) + a[1] * b[1];
+    let dot = |x: [f64; 3], y: [f64; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let (d, s) = (dot(a, b), dot(a, a) + dot(b, b));
     if !(d >= FROM_TO_CAREFUL_COS) {
         return None;
     }
-    let w = 1.0 + d;
-    let inv = 1.0 / Real::sqrt(w + w);
+    let w = 0.5 * s + d;
+    // f32 input: s·w is |q|² to 1e-14. f64: s·w amplifies the rounding of w by 1/w (up to
+    // 100), so the norm is summed from q's components, which depends on w only weakly.
+    let n2 = if core::mem::size_of::<T>() == 4 { s * w } else { dot(c, c) + w * w };
+    let inv = 1.0 / Real::sqrt(n2);
     Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(T::from_f64))
 }
 

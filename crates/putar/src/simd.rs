@@ -162,15 +162,18 @@ fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         );
         let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
         let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes, and a·b in the same order.
+        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
+        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
         let ab = _mm_mul_pd(a01, b01);
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
         if !(_mm_cvtsd_f64(d) >= crate::construct::FROM_TO_CAREFUL_COS) {
             return None;
         }
-        let one = _mm_set_sd(1.0);
-        let w = _mm_add_sd(one, d);
-        let n = _mm_sqrt_sd(w, _mm_add_sd(w, w));
-        let inv = _mm_div_sd(one, n);
+        let s = _mm_add_sd(sq, _mm_unpackhi_pd(sq, sq));
+        let w = _mm_add_sd(_mm_mul_sd(_mm_set_sd(0.5), s), d);
+        let n = _mm_sqrt_sd(w, _mm_mul_sd(s, w));
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
         let inv = _mm_unpacklo_pd(inv, inv);
         let lo = _mm_cvtpd_ps(_mm_mul_pd(cxy, inv));
         let hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_unpacklo_pd(cz, w), inv));
@@ -180,9 +183,9 @@ fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
     }
 }
 
-/// The SSE2 form of `construct::from_unit_fast_ref` for f64: the same operations in the same
-/// order, so the same bits, with the result stored as two whole registers (see
-/// `from_unit_fast_f32`).
+/// The SSE2 form of `construct::from_unit_fast_ref` for f64 (norm summed from q's components):
+/// the same operations in the same order, so the same bits, with the result stored as two
+/// whole registers (see `from_unit_fast_f32`).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
@@ -200,15 +203,20 @@ fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         );
         let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
         let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes, and a·b in the same order.
+        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
+        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
         let ab = _mm_mul_pd(a01, b01);
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
         if !(_mm_cvtsd_f64(d) >= crate::construct::FROM_TO_CAREFUL_COS) {
             return None;
         }
-        let one = _mm_set_sd(1.0);
-        let w = _mm_add_sd(one, d);
-        let n = _mm_sqrt_sd(w, _mm_add_sd(w, w));
-        let inv = _mm_div_sd(one, n);
+        let cc = _mm_mul_pd(cxy, cxy);
+        let k2 = _mm_add_sd(_mm_add_sd(cc, _mm_mul_sd(cz, cz)), _mm_unpackhi_pd(cc, cc));
+        let s = _mm_add_sd(sq, _mm_unpackhi_pd(sq, sq));
+        let w = _mm_add_sd(_mm_mul_sd(_mm_set_sd(0.5), s), d);
+        let n = _mm_sqrt_sd(w, _mm_add_sd(k2, _mm_mul_sd(w, w)));
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
         let inv = _mm_unpacklo_pd(inv, inv);
         let lo = _mm_mul_pd(cxy, inv);
         let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, w), inv);
@@ -229,6 +237,92 @@ fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
 #[inline(always)]
 fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
     crate::construct::from_unit_fast_ref(a, b)
+}
+
+/// The SSE2 unit-vector from-to kernels equal their scalar reference bit for bit.
+#[cfg(all(test, target_arch = "x86_64"))]
+mod from_unit_tests {
+    fn next(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
+    /// A unit vector (to rounding) from three uniform components, normalised in f64.
+    fn unit(state: &mut u64) -> [f64; 3] {
+        let mut v = || (next(state) >> 11) as f64 / (1u64 << 52) as f64 - 1.0;
+        let a = [v(), v(), v()];
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        a.map(|x| x / n)
+    }
+
+    /// Random pairs, opposite and nearly opposite pairs (both sides of the hand-over), equal
+    /// pairs, and NaN/infinite components: same bits, or the same `None`.
+    fn pairs(seed: u64) -> Vec<([f64; 3], [f64; 3])> {
+        let mut state = seed;
+        let specials = [f64::NAN, f64::INFINITY, -f64::INFINITY, 0.0];
+        (0..200_000)
+            .map(|i| {
+                let a = unit(&mut state);
+                let mut b = unit(&mut state);
+                match i % 5 {
+                    0 => b = a.map(|x| -x),
+                    1 => {
+                        let t = 0.9 + 0.2 * ((next(&mut state) >> 11) as f64 / (1u64 << 53) as f64);
+                        b = [-a[0] * t + 0.1 * b[0], -a[1] * t + 0.1 * b[1], -a[2] * t + 0.1 * b[2]];
+                        let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+                        b = b.map(|x| x / n);
+                    }
+                    2 if i % 10 == 2 => b = a,
+                    2 => b[(next(&mut state) % 3) as usize] = specials[(next(&mut state) % 4) as usize],
+                    _ => {}
+                }
+                (a, b)
+            })
+            .collect()
+    }
+
+    fn same<T: Copy + PartialEq + core::fmt::Debug>(
+        got: Option<[T; 4]>,
+        want: Option<[T; 4]>,
+        nan: impl Fn(T) -> bool,
+    ) -> u32 {
+        match (got, want) {
+            (Some(g), Some(w)) => {
+                assert!(
+                    (0..4).all(|k| g[k] == w[k] || (nan(g[k]) && nan(w[k]))),
+                    "SSE2 {g:?}, reference {w:?}"
+                );
+                0
+            }
+            (None, None) => 1,
+            _ => panic!("SSE2 {got:?}, reference {want:?}"),
+        }
+    }
+
+    #[test]
+    fn from_unit_f32_matches_reference_bitwise() {
+        let mut careful = 0;
+        for (a, b) in pairs(0x3c6e_f372_fe94_f82b) {
+            let (a, b) = (a.map(|x| x as f32), b.map(|x| x as f32));
+            let got = super::from_unit_fast_f32(a, b);
+            let want = crate::construct::from_unit_fast_ref(a, b);
+            careful += same(got, want, f32::is_nan);
+        }
+        assert!(careful > 40_000 && careful < 150_000, "careful {careful}");
+    }
+
+    #[test]
+    fn from_unit_f64_matches_reference_bitwise() {
+        let mut careful = 0;
+        for (a, b) in pairs(0xa54f_f53a_5f1d_36f1) {
+            let got = super::from_unit_fast_f64(a, b);
+            let want = crate::construct::from_unit_fast_ref(a, b);
+            careful += same(got, want, f64::is_nan);
+        }
+        assert!(careful > 40_000 && careful < 150_000, "careful {careful}");
+    }
 }
 
 /// The SSE2 f32 from-to equals its scalar reference bit for bit.
