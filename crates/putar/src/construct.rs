@@ -125,33 +125,51 @@ pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]>
     Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(|x| x as f32))
 }
 
-/// The hot path of [`Quaternion::from_unit_vectors`]: q = (a×b, w) / √(s·w) with
-/// s = |a|² + |b|² and w = s/2 + a·b. For unit a, b that is (a×b, 1 + a·b) / √(2(1 + a·b));
-/// using s/2 for |a||b| (exact to second order in the inputs' deviation from unit length:
-/// √(xy) − (x + y)/2 = −(√x − √y)²/2) keeps the rounding of unit-to-f32 inputs (|a|² = 1 ± 1e-7)
-/// from being amplified by 1/(1 + a·b) (measured 3e-6 rad near a·b = −0.99 with 1 + a·b), at
-/// the cost of two dot products that run alongside a·b. |q|² = s·w − (|a|² − |b|²)²/4, so
-/// f32 (computed in f64) needs no summing of q's squares; f64 sums them (see below). One
-/// square root and one division either way. f32 input is computed in
-/// f64 (products of f32 values are exact there; the only error is the final rounding). `None`
-/// below a·b = −0.99 (about 171.9° apart) or for NaN: the careful from-to path.
+/// The hot path of [`Quaternion::from_unit_vectors`]; `None` below a·b = −0.99 (about
+/// 171.9° apart) or for NaN: the careful from-to path. For unit a, b the rotation is
+/// (a×b, 1 + a·b) / √(2(1 + a·b)); the two precisions compute it differently:
+///
+/// - f32 input, in f64 (products of f32 values are exact there): q = (a×b, w) / √(s·w) with
+///   s = |a|² + |b|² and w = s/2 + a·b. s/2 stands for |a||b| (exact to second order in the
+///   inputs' deviation from unit length: √(xy) − (x + y)/2 = −(√x − √y)²/2), which keeps the
+///   rounding of unit-to-f32 inputs (|a|² = 1 ± 1e-7) from being amplified by 1/(1 + a·b)
+///   (measured 3e-6 rad near a·b = −0.99 with 1 + a·b); |q|² = s·w − (|a|² − |b|²)²/4.
+/// - f64: the half-way vector h = a + b. q = (a×h, |h|²/2) / |h| (a×h = a×b, and for unit
+///   vectors |h|² = 2(1 + a·b), so the norm needs no summing of q's squares). Each rounding
+///   of h and |h|² is relative to its result and a×h has no cancellation near opposite
+///   vectors, so nothing is amplified there (unlike 1 + a·b computed from a rounded a·b).
+///
+/// One square root and one division either way.
 #[inline(always)]
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 forms in simd.rs
 pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
     let (a, b) = (a.map(T::to_f64), b.map(T::to_f64));
-    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     let dot = |x: [f64; 3], y: [f64; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
-    let (d, s) = (dot(a, b), dot(a, a) + dot(b, b));
-    if !(d >= FROM_TO_CAREFUL_COS) {
+    let cross = |x: [f64; 3], y: [f64; 3]| {
+        [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
+    };
+    if core::mem::size_of::<T>() == 4 {
+        let c = cross(a, b);
+        let (d, s) = (dot(a, b), dot(a, a) + dot(b, b));
+        if !(d >= FROM_TO_CAREFUL_COS) {
+            return None;
+        }
+        let w = 0.5 * s + d;
+        let inv = 1.0 / Real::sqrt(s * w);
+        return Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(T::from_f64));
+    }
+    let h = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let hh = dot(h, h);
+    if !(hh >= FROM_UNIT_CAREFUL_HH) {
         return None;
     }
-    let w = 0.5 * s + d;
-    // f32 input: s·w is |q|² to 1e-14. f64: s·w amplifies the rounding of w by 1/w (up to
-    // 100), so the norm is summed from q's components, which depends on w only weakly.
-    let n2 = if core::mem::size_of::<T>() == 4 { s * w } else { dot(c, c) + w * w };
-    let inv = 1.0 / Real::sqrt(n2);
-    Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(T::from_f64))
+    let c = cross(a, h);
+    let inv = 1.0 / Real::sqrt(hh);
+    Some([c[0] * inv, c[1] * inv, c[2] * inv, (0.5 * hh) * inv].map(T::from_f64))
 }
+
+/// |a + b|² = 2(1 + a·b) at the careful threshold a·b = [`FROM_TO_CAREFUL_COS`].
+pub(crate) const FROM_UNIT_CAREFUL_HH: f64 = 2.0 * (1.0 + FROM_TO_CAREFUL_COS);
 
 /// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
 /// the inlined fast path never has to spill its inputs to the stack for this (rare) call.

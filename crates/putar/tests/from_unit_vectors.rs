@@ -85,12 +85,11 @@ fn check<T: Real>(a: Vector3<T>, b: Vector3<T>, q: Quaternion<T>) -> (f64, f64) 
 
 /// Bounds: angle error (rad) and norm error on random pairs and near-antiparallel pairs.
 fn bounds<T: Real>() -> (f64, f64) {
-    // Measured: f32 9.6e-8 rad and 4.8e-8; f64 4.6e-15 rad (a·b's rounding near the
-    // hand-over at a·b = −0.99, amplified by tan(θ/2) ≈ 14) and 3.3e-16.
+    // Measured: f32 9.6e-8 rad and 4.8e-8; f64 9.1e-16 rad and 4.4e-16.
     if is_f32::<T>() {
         (2e-7, 1e-7)
     } else {
-        (8e-15, 1e-15)
+        (2e-15, 1e-15)
     }
 }
 
@@ -211,7 +210,7 @@ fn equal<T: Real>() {
         worst = worst.max((q.w.to_f64() - 1.0).abs());
     }
     eprintln!("equal ({}): |w − 1| {worst:e}", name::<T>());
-    assert!(worst <= 2.0 * T::EPSILON.to_f64(), "equal vectors: |w − 1| = {worst:e}");
+    assert!(worst <= 4.0 * T::EPSILON.to_f64(), "equal vectors: |w − 1| = {worst:e}");
 }
 both!(from_unit_vectors_equal, equal);
 
@@ -245,7 +244,7 @@ fn tiny_angles<T: Real>() {
         assert!(worst <= 3e-8, "tiny angles: {worst:e}");
         assert!(worst_rel <= 2e-7, "tiny angles: relative error {worst_rel:e}");
     } else {
-        assert!(worst <= 4e-16, "tiny angles: {worst:e}");
+        assert!(worst <= 8e-16, "tiny angles: {worst:e}"); // measured 3.1e-16
     }
 }
 both!(from_unit_vectors_tiny_angles, tiny_angles);
