@@ -602,6 +602,35 @@ fn main() {
         libs: measure(&adv, &from_to),
     });
 
+    // ---------------- from unit vectors (the unit-vector contract) ----------------
+    // putar's `from_unit_vectors` against the peers whose from-to requires unit input.
+    let from_unit = |lib: &str, pair: &(DVec3, DVec3)| -> Option<f64> {
+        match lib {
+            "putar" => {
+                let (a, b) = *pair;
+                let r: DQuat = putar::Quat::from_unit_vectors(a.cast(), b.cast()).cast();
+                if !r.is_finite() {
+                    return Some(f64::INFINITY);
+                }
+                Some((r.normalize() * a.normalize()).angle_between(b.normalize()))
+            }
+            "glam" | "ultraviolet" => from_to(lib, pair),
+            _ => None,
+        }
+    };
+    rows.push(Row {
+        op: "from unit vectors".into(),
+        set: "random unit vectors",
+        metric: "angle of q·a to b (rad)",
+        libs: measure(&ft, &from_unit),
+    });
+    rows.push(Row {
+        op: "from unit vectors".into(),
+        set: "near-antiparallel (1e-7…1e-5 rad)",
+        metric: "angle of q·a to b (rad)",
+        libs: measure(&adv, &from_unit),
+    });
+
     // ---------------- axis-angle ----------------
     let from_aa = |lib: &str, &(ax, an): &(DVec3, f64)| -> Option<f64> {
         if lib == "putar fast slerp" {
