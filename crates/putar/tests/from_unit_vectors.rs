@@ -221,8 +221,8 @@ fn tiny_angles<T: Real>() {
     let mut rng = Rng(31);
     let mut worst = 0.0f64;
     let mut worst_rel = 0.0f64;
-    for i in 0..6_000 {
-        let theta = 10f64.powi(-((i % 12) as i32 + 1));
+    for i in 0..6_000i32 {
+        let theta = 10f64.powi(-(i % 12 + 1));
         let a = rng.unit_vec();
         let perp = Quaternion::from_axis_angle(a, 2.0 * PI * rng.uniform()) * a.any_orthonormal();
         let b = Quaternion::from_axis_angle(perp, theta) * a;
