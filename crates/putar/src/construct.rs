@@ -127,19 +127,14 @@ pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]>
 
 /// The hot path of [`Quaternion::from_unit_vectors`]; `None` below a·b = −0.99 (about
 /// 171.9° apart) or for NaN: the careful from-to path. For unit a, b the rotation is
-/// (a×b, 1 + a·b) / √(2(1 + a·b)); the two precisions compute it differently:
-///
-/// - f32 input, in f64 (products of f32 values are exact there): q = (a×b, w) / √(s·w) with
-///   s = |a|² + |b|² and w = s/2 + a·b. s/2 stands for |a||b| (exact to second order in the
-///   inputs' deviation from unit length: √(xy) − (x + y)/2 = −(√x − √y)²/2), which keeps the
-///   rounding of unit-to-f32 inputs (|a|² = 1 ± 1e-7) from being amplified by 1/(1 + a·b)
-///   (measured 3e-6 rad near a·b = −0.99 with 1 + a·b); |q|² = s·w − (|a|² − |b|²)²/4.
-/// - f64: the half-way vector h = a + b. q = (a×h, |h|²/2) / |h| (a×h = a×b, and for unit
-///   vectors |h|² = 2(1 + a·b), so the norm needs no summing of q's squares). Each rounding
-///   of h and |h|² is relative to its result and a×h has no cancellation near opposite
-///   vectors, so nothing is amplified there (unlike 1 + a·b computed from a rounded a·b).
-///
-/// One square root and one division either way.
+/// (a×b, 1 + a·b) / √(2(1 + a·b)), computed from the half-way vector h = a + b as
+/// q = (a×h, |h|²/2) / |h|: a×h = a×b, and |h|²/2 = (|a|² + |b|²)/2 + a·b, which for unit
+/// vectors is 1 + a·b and |q|² = |h|². Each rounding of h and |h|² is relative to its result
+/// and a×h has no cancellation near opposite vectors, so nothing is amplified there (unlike
+/// 1 + a·b from a rounded a·b, or from a·b of inputs that are unit only to rounding: that
+/// measured 3e-6 rad in f32 near a·b = −0.99). One square root, one division. f32 input is
+/// computed in f64, where h and the products are exact; the result's norm is then
+/// √((|a|² + |b|²)/2), within the inputs' deviation from unit length.
 #[inline(always)]
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 forms in simd.rs
 pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
@@ -148,16 +143,6 @@ pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]
     let cross = |x: [f64; 3], y: [f64; 3]| {
         [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
     };
-    if core::mem::size_of::<T>() == 4 {
-        let c = cross(a, b);
-        let (d, s) = (dot(a, b), dot(a, a) + dot(b, b));
-        if !(d >= FROM_TO_CAREFUL_COS) {
-            return None;
-        }
-        let w = 0.5 * s + d;
-        let inv = 1.0 / Real::sqrt(s * w);
-        return Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(T::from_f64));
-    }
     let h = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
     let hh = dot(h, h);
     if !(hh >= FROM_UNIT_CAREFUL_HH) {
@@ -275,8 +260,10 @@ impl<T: Real> Quaternion<T> {
     /// Precondition: both vectors unit length (checked by `debug_assert!` only). The result is
     /// then unit to within the inputs' deviation from unit length. Equal vectors give the
     /// identity; exactly opposite vectors a 180° turn about `from.any_orthonormal()`. The common
-    /// case is q = (a×b, 1 + a·b) / √(2(1 + a·b)) (one square root, one division; f32 input is
-    /// computed in f64); vectors more than about 172° apart take the careful path of
+    /// case is q = (a×h, |h|²/2) / |h| with the half-way vector h = a + b, which is
+    /// (a×b, 1 + a·b) / √(2(1 + a·b)) without the cancellation in 1 + a·b (one square root, one
+    /// division; f32 input is computed in f64): measured within 1e-7 rad in f32 and 1e-15 in
+    /// f64. Vectors more than about 172° apart take the careful path of
     /// [`Quaternion::from_to_rotation`], so near-opposite vectors keep their accuracy.
     ///
     /// ```

@@ -141,9 +141,8 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
 }
 
 /// The SSE2 form of `construct::from_unit_fast_ref` (f32 input, f64 arithmetic): the same
-/// operations in the same order, so the same bits. The halves of the result are stored as
-/// whole registers (a scalar store pattern makes the caller's 16-byte reload miss store
-/// forwarding).
+/// operations in the same order, so the same bits. The result is stored as whole registers
+/// (a scalar store pattern makes the caller's 16-byte reload miss store forwarding).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
@@ -155,35 +154,32 @@ fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         let b01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(b.as_ptr() as *const f64)));
         let a2 = _mm_cvtps_pd(_mm_load_ss(&a[2]));
         let b2 = _mm_cvtps_pd(_mm_load_ss(&b[2]));
-        // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
-        let cxy = _mm_sub_pd(
-            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
-            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
-        );
-        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
-        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
-        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes, and a·b in the same order.
-        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
-        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
-        let ab = _mm_mul_pd(a01, b01);
-        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
-        if !(_mm_cvtsd_f64(d) >= crate::construct::FROM_TO_CAREFUL_COS) {
+        let (h01, h2) = (_mm_add_pd(a01, b01), _mm_add_sd(a2, b2));
+        // |h|² as (h0² + h2²) + h1².
+        let t = _mm_mul_pd(h01, h01);
+        let hh = _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(h2, h2)), _mm_unpackhi_pd(t, t));
+        if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH) {
             return None;
         }
-        let s = _mm_add_sd(sq, _mm_unpackhi_pd(sq, sq));
-        let w = _mm_add_sd(_mm_mul_sd(_mm_set_sd(0.5), s), d);
-        let n = _mm_sqrt_sd(w, _mm_mul_sd(s, w));
+        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
+        );
+        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
+        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let n = _mm_sqrt_sd(hh, hh);
         let inv = _mm_div_sd(_mm_set_sd(1.0), n);
         let inv = _mm_unpacklo_pd(inv, inv);
         let lo = _mm_cvtpd_ps(_mm_mul_pd(cxy, inv));
-        let hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_unpacklo_pd(cz, w), inv));
+        let hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_unpacklo_pd(cz, _mm_mul_sd(_mm_set_sd(0.5), hh)), inv));
         let mut out = [0.0f32; 4];
         _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(lo, hi));
         Some(out)
     }
 }
 
-/// The SSE2 form of `construct::from_unit_fast_ref` for f64 (the half-way vector form): the
+/// The SSE2 form of `construct::from_unit_fast_ref` for f64: the
 /// same operations in the same order, so the same bits, with the result stored as two whole
 /// registers (see `from_unit_fast_f32`).
 #[cfg(target_arch = "x86_64")]

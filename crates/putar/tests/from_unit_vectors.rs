@@ -85,9 +85,10 @@ fn check<T: Real>(a: Vector3<T>, b: Vector3<T>, q: Quaternion<T>) -> (f64, f64) 
 
 /// Bounds: angle error (rad) and norm error on random pairs and near-antiparallel pairs.
 fn bounds<T: Real>() -> (f64, f64) {
-    // Measured: f32 9.6e-8 rad and 4.8e-8; f64 9.1e-16 rad and 4.4e-16.
+    // Measured: f32 9.7e-8 rad and 1.7e-7 (the norm is √((|a|² + |b|²)/2) before rounding,
+    // and unit-to-f32 inputs are off by up to about 1.5e-7); f64 9.1e-16 rad and 4.4e-16.
     if is_f32::<T>() {
-        (2e-7, 1e-7)
+        (2e-7, 3e-7)
     } else {
         (2e-15, 1e-15)
     }
