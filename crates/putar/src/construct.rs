@@ -125,6 +125,37 @@ pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]>
     Some([c[0] * inv, c[1] * inv, c[2] * inv, w * inv].map(|x| x as f32))
 }
 
+/// The hot path of [`Quaternion::from_unit_vectors`]; `None` below a·b = −0.99 (about
+/// 171.9° apart) or for NaN: the careful from-to path. For unit a, b the rotation is
+/// (a×b, 1 + a·b) / √(2(1 + a·b)), computed from the half-way vector h = a + b as
+/// q = (a×h, |h|²/2) / |h|: a×h = a×b, and |h|²/2 = (|a|² + |b|²)/2 + a·b, which for unit
+/// vectors is 1 + a·b and |q|² = |h|². Each rounding of h and |h|² is relative to its result
+/// and a×h has no cancellation near opposite vectors, so nothing is amplified there (unlike
+/// 1 + a·b from a rounded a·b, or from a·b of inputs that are unit only to rounding: that
+/// measured 3e-6 rad in f32 near a·b = −0.99). One square root, one division. f32 input is
+/// computed in f64, where h and the products are exact; the result's norm is then
+/// √((|a|² + |b|²)/2), within the inputs' deviation from unit length.
+#[inline(always)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 forms in simd.rs
+pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
+    let (a, b) = (a.map(T::to_f64), b.map(T::to_f64));
+    let dot = |x: [f64; 3], y: [f64; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let cross = |x: [f64; 3], y: [f64; 3]| {
+        [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
+    };
+    let h = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let hh = dot(h, h);
+    if !(hh >= FROM_UNIT_CAREFUL_HH) {
+        return None;
+    }
+    let c = cross(a, h);
+    let inv = 1.0 / Real::sqrt(hh);
+    Some([c[0] * inv, c[1] * inv, c[2] * inv, (0.5 * hh) * inv].map(T::from_f64))
+}
+
+/// |a + b|² = 2(1 + a·b) at the careful threshold a·b = [`FROM_TO_CAREFUL_COS`].
+pub(crate) const FROM_UNIT_CAREFUL_HH: f64 = 2.0 * (1.0 + FROM_TO_CAREFUL_COS);
+
 /// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
 /// the inlined fast path never has to spill its inputs to the stack for this (rare) call.
 #[cold]
@@ -217,6 +248,40 @@ impl<T: Real> Quaternion<T> {
     #[inline]
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
         match T::from_to_fast(from.to_array(), to.to_array()) {
+            Some(q) => Self::from_array(q),
+            None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
+        }
+    }
+
+    /// The shortest rotation taking the unit vector `from` to the unit vector `to` (three.js's
+    /// `setFromUnitVectors`; the contract of glam's `from_rotation_arc`): the fast form of
+    /// [`Quaternion::from_to_rotation`] for directions that are already normalised.
+    ///
+    /// Precondition: both vectors unit length (checked by `debug_assert!` only). The result is
+    /// then unit to within the inputs' deviation from unit length. Equal vectors give the
+    /// identity; exactly opposite vectors a 180° turn about `from.any_orthonormal()`. The common
+    /// case is q = (a×h, |h|²/2) / |h| with the half-way vector h = a + b, which is
+    /// (a×b, 1 + a·b) / √(2(1 + a·b)) without the cancellation in 1 + a·b (one square root, one
+    /// division; f32 input is computed in f64): measured within 1e-7 rad in f32 and 1e-15 in
+    /// f64. Vectors more than about 172° apart take the careful path of
+    /// [`Quaternion::from_to_rotation`], so near-opposite vectors keep their accuracy.
+    ///
+    /// ```
+    /// use putar::{Quat, Vec3};
+    /// let q = Quat::from_unit_vectors(Vec3::X, Vec3::Y);
+    /// assert!((q * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
+    /// assert!((q.angle() - core::f32::consts::FRAC_PI_2).abs() < 1e-6);
+    /// assert_eq!(Quat::from_unit_vectors(Vec3::Z, Vec3::Z), Quat::IDENTITY);
+    /// let flip = Quat::from_unit_vectors(Vec3::X, -Vec3::X);
+    /// assert!((flip * Vec3::X).abs_diff_eq(-Vec3::X, 1e-6));
+    /// ```
+    #[inline]
+    pub fn from_unit_vectors(from: Vector3<T>, to: Vector3<T>) -> Self {
+        debug_assert!(
+            (from.is_normalized() && to.is_normalized()) || !(from.is_finite() && to.is_finite()),
+            "from_unit_vectors: {from:?} or {to:?} is not unit"
+        );
+        match T::from_unit_fast(from.to_array(), to.to_array()) {
             Some(q) => Self::from_array(q),
             None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
         }

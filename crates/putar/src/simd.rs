@@ -21,6 +21,9 @@ pub(crate) trait SingleOps: Sized {
     fn rotate(q: [Self; 4], v: [Self; 3]) -> [Self; 3];
     /// The from-to fast path (see `construct::from_to_fast_ref`), `None` for the careful path.
     fn from_to_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
+    /// The unit-vector from-to fast path (see `construct::from_unit_fast_ref`), `None` for the
+    /// careful path.
+    fn from_unit_fast(a: [Self; 3], b: [Self; 3]) -> Option<[Self; 4]>;
     /// `if x < y { a } else { b }`, branch-free.
     fn select_lt(x: Self, y: Self, a: Self, b: Self) -> Self;
 }
@@ -134,6 +137,182 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         _mm_storeu_pd(out.as_mut_ptr(), lo);
         _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
         Some(out)
+    }
+}
+
+/// The SSE2 form of `construct::from_unit_fast_ref` (f32 input, f64 arithmetic): the same
+/// operations in the same order, so the same bits. The result is stored as whole registers
+/// (a scalar store pattern makes the caller's 16-byte reload miss store forwarding).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    // SAFETY: SSE2 is x86-64 baseline; the loads read 8 bytes at a[0..2] / b[0..2] and 4 at
+    // a[2] / b[2], all inside the arrays; the store writes the 16 bytes of `out`; all unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let a01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
+        let b01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(b.as_ptr() as *const f64)));
+        let a2 = _mm_cvtps_pd(_mm_load_ss(&a[2]));
+        let b2 = _mm_cvtps_pd(_mm_load_ss(&b[2]));
+        let (h01, h2) = (_mm_add_pd(a01, b01), _mm_add_sd(a2, b2));
+        // |h|² as (h0² + h2²) + h1².
+        let t = _mm_mul_pd(h01, h01);
+        let hh = _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(h2, h2)), _mm_unpackhi_pd(t, t));
+        if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH) {
+            return None;
+        }
+        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
+        );
+        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
+        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let n = _mm_sqrt_sd(hh, hh);
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_cvtpd_ps(_mm_mul_pd(cxy, inv));
+        let hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_unpacklo_pd(cz, _mm_mul_sd(_mm_set_sd(0.5), hh)), inv));
+        let mut out = [0.0f32; 4];
+        _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(lo, hi));
+        Some(out)
+    }
+}
+
+/// The SSE2 form of `construct::from_unit_fast_ref` for f64: the
+/// same operations in the same order, so the same bits, with the result stored as two whole
+/// registers (see `from_unit_fast_f32`).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+    // SAFETY: SSE2 is x86-64 baseline; the loads read a[0..2], a[2], b[0..2], b[2], inside the
+    // arrays; the stores write out[0..2] and out[2..4]; all unaligned.
+    unsafe {
+        use core::arch::x86_64::*;
+        let a01 = _mm_loadu_pd(a.as_ptr());
+        let a2 = _mm_load_sd(&a[2]);
+        let h01 = _mm_add_pd(a01, _mm_loadu_pd(b.as_ptr()));
+        let h2 = _mm_add_sd(a2, _mm_load_sd(&b[2]));
+        // |h|² as (h0² + h2²) + h1².
+        let t = _mm_mul_pd(h01, h01);
+        let hh = _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(h2, h2)), _mm_unpackhi_pd(t, t));
+        if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH) {
+            return None;
+        }
+        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
+        );
+        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
+        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let n = _mm_sqrt_sd(hh, hh);
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_mul_pd(cxy, inv);
+        let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, _mm_mul_sd(_mm_set_sd(0.5), hh)), inv);
+        let mut out = [0.0f64; 4];
+        _mm_storeu_pd(out.as_mut_ptr(), lo);
+        _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+        Some(out)
+    }
+}
+
+/// Off x86-64 both precisions run the reference.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+    crate::construct::from_unit_fast_ref(a, b)
+}
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+    crate::construct::from_unit_fast_ref(a, b)
+}
+
+/// The SSE2 unit-vector from-to kernels equal their scalar reference bit for bit.
+#[cfg(all(test, target_arch = "x86_64"))]
+mod from_unit_tests {
+    fn next(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
+    /// A unit vector (to rounding) from three uniform components, normalised in f64.
+    fn unit(state: &mut u64) -> [f64; 3] {
+        let mut v = || (next(state) >> 11) as f64 / (1u64 << 52) as f64 - 1.0;
+        let a = [v(), v(), v()];
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        a.map(|x| x / n)
+    }
+
+    /// Random pairs, opposite and nearly opposite pairs (both sides of the hand-over), equal
+    /// pairs, and NaN/infinite components: same bits, or the same `None`.
+    fn pairs(seed: u64) -> Vec<([f64; 3], [f64; 3])> {
+        let mut state = seed;
+        let specials = [f64::NAN, f64::INFINITY, -f64::INFINITY, 0.0];
+        (0..200_000)
+            .map(|i| {
+                let a = unit(&mut state);
+                let mut b = unit(&mut state);
+                match i % 5 {
+                    0 => b = a.map(|x| -x),
+                    1 => {
+                        let t = 0.9 + 0.2 * ((next(&mut state) >> 11) as f64 / (1u64 << 53) as f64);
+                        b = [-a[0] * t + 0.1 * b[0], -a[1] * t + 0.1 * b[1], -a[2] * t + 0.1 * b[2]];
+                        let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+                        b = b.map(|x| x / n);
+                    }
+                    2 if i % 10 == 2 => b = a,
+                    2 => b[(next(&mut state) % 3) as usize] = specials[(next(&mut state) % 4) as usize],
+                    _ => {}
+                }
+                (a, b)
+            })
+            .collect()
+    }
+
+    fn same<T: Copy + PartialEq + core::fmt::Debug>(
+        got: Option<[T; 4]>,
+        want: Option<[T; 4]>,
+        nan: impl Fn(T) -> bool,
+    ) -> u32 {
+        match (got, want) {
+            (Some(g), Some(w)) => {
+                assert!(
+                    (0..4).all(|k| g[k] == w[k] || (nan(g[k]) && nan(w[k]))),
+                    "SSE2 {g:?}, reference {w:?}"
+                );
+                0
+            }
+            (None, None) => 1,
+            _ => panic!("SSE2 {got:?}, reference {want:?}"),
+        }
+    }
+
+    #[test]
+    fn from_unit_f32_matches_reference_bitwise() {
+        let mut careful = 0;
+        for (a, b) in pairs(0x3c6e_f372_fe94_f82b) {
+            let (a, b) = (a.map(|x| x as f32), b.map(|x| x as f32));
+            let got = super::from_unit_fast_f32(a, b);
+            let want = crate::construct::from_unit_fast_ref(a, b);
+            careful += same(got, want, f32::is_nan);
+        }
+        assert!(careful > 40_000 && careful < 150_000, "careful {careful}");
+    }
+
+    #[test]
+    fn from_unit_f64_matches_reference_bitwise() {
+        let mut careful = 0;
+        for (a, b) in pairs(0xa54f_f53a_5f1d_36f1) {
+            let got = super::from_unit_fast_f64(a, b);
+            let want = crate::construct::from_unit_fast_ref(a, b);
+            careful += same(got, want, f64::is_nan);
+        }
+        assert!(careful > 40_000 && careful < 150_000, "careful {careful}");
     }
 }
 
@@ -277,6 +456,10 @@ impl SingleOps for f64 {
     #[inline(always)]
     fn from_to_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         from_to_fast_f64(a, b)
+    }
+    #[inline(always)]
+    fn from_unit_fast(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
+        from_unit_fast_f64(a, b)
     }
     #[inline(always)]
     fn select_lt(x: f64, y: f64, a: f64, b: f64) -> f64 {
@@ -447,6 +630,10 @@ impl SingleOps for f32 {
         from_to_fast_f32(a, b)
     }
     #[inline(always)]
+    fn from_unit_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+        from_unit_fast_f32(a, b)
+    }
+    #[inline(always)]
     fn select_lt(x: f32, y: f32, a: f32, b: f32) -> f32 {
         crate::real::select(x < y, a, b)
     }
@@ -585,6 +772,10 @@ impl SingleOps for f32 {
     #[inline(always)]
     fn from_to_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         from_to_fast_f32(a, b)
+    }
+    #[inline(always)]
+    fn from_unit_fast(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
+        from_unit_fast_f32(a, b)
     }
 }
 
