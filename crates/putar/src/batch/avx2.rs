@@ -90,21 +90,49 @@ ops!(
     -0.0f64
 );
 
+/// One integer unpack (`vpunpck*`) of two registers of f32 bits. Inline assembly, because the
+/// compiler rewrites the intrinsics into the floating-point unpacks (same bits): on Intel cores
+/// from Ice Lake on the integer forms issue on two ports and the floating-point ones on one,
+/// and the quaternion kernels are bound by their shuffles.
+macro_rules! int_unpack {
+    ($ins:literal, $a:expr, $b:expr) => {{
+        let (a, b): (__m256, __m256) = ($a, $b);
+        let out: __m256;
+        // SAFETY: a register-only AVX2 instruction (no memory, stack or flags); AVX2 per the
+        // module invariant.
+        unsafe {
+            core::arch::asm!(
+                concat!($ins, " {o}, {a}, {b}"),
+                o = lateout(ymm_reg) out,
+                a = in(ymm_reg) a,
+                b = in(ymm_reg) b,
+                options(pure, nomem, nostack, preserves_flags),
+            )
+        };
+        out
+    }};
+}
+
 /// 4×4 transpose within each 128-bit half (its own inverse).
 #[inline(always)]
 fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
-    avx!({
-        let t0 = _mm256_unpacklo_ps(r0, r1);
-        let t1 = _mm256_unpacklo_ps(r2, r3);
-        let t2 = _mm256_unpackhi_ps(r0, r1);
-        let t3 = _mm256_unpackhi_ps(r2, r3);
-        [
-            _mm256_shuffle_ps::<{ sh(0, 1, 0, 1) }>(t0, t1),
-            _mm256_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t0, t1),
-            _mm256_shuffle_ps::<{ sh(0, 1, 0, 1) }>(t2, t3),
-            _mm256_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t2, t3),
-        ]
-    })
+    avx!(transpose4_avx2(r0, r1, r2, r3))
+}
+
+/// `transpose4` proper (the assembly operands need the target feature on the function).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn transpose4_avx2(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
+    let t0 = int_unpack!("vpunpckldq", r0, r1);
+    let t1 = int_unpack!("vpunpckldq", r2, r3);
+    let t2 = int_unpack!("vpunpckhdq", r0, r1);
+    let t3 = int_unpack!("vpunpckhdq", r2, r3);
+    [
+        int_unpack!("vpunpcklqdq", t0, t1),
+        int_unpack!("vpunpckhqdq", t0, t1),
+        int_unpack!("vpunpcklqdq", t2, t3),
+        int_unpack!("vpunpckhqdq", t2, t3),
+    ]
 }
 
 impl Lanes for F32x8 {
