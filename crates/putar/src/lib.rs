@@ -58,6 +58,8 @@ mod real;
 mod rotation_spline;
 mod simd;
 mod sym4;
+#[cfg(test)]
+mod test_util;
 pub mod track;
 mod vec3;
 

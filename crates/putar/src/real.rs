@@ -512,12 +512,7 @@ mod tests {
     #[test]
     fn atan2_f32_matches_library() {
         let mut state = 0x853c_49e6_748f_ea9bu64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || crate::test_util::xorshift(&mut state);
         let (mut differ, n) = (0, 1_000_000);
         for i in 0..n {
             let r = next();

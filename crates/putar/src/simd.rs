@@ -233,12 +233,7 @@ fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
 /// The SSE2 unit-vector from-to kernels equal their scalar reference bit for bit.
 #[cfg(all(test, target_arch = "x86_64"))]
 mod from_unit_tests {
-    fn next(state: &mut u64) -> u64 {
-        *state ^= *state << 13;
-        *state ^= *state >> 7;
-        *state ^= *state << 17;
-        *state
-    }
+    use crate::test_util::xorshift as next;
 
     /// A unit vector (to rounding) from three uniform components, normalised in f64.
     fn unit(state: &mut u64) -> [f64; 3] {
@@ -274,17 +269,11 @@ mod from_unit_tests {
             .collect()
     }
 
-    fn same<T: Copy + PartialEq + core::fmt::Debug>(
-        got: Option<[T; 4]>,
-        want: Option<[T; 4]>,
-        nan: impl Fn(T) -> bool,
-    ) -> u32 {
+    /// 1 when both took the careful path (`None`), 0 when both gave the same bits.
+    fn same<T: crate::real::Real + core::fmt::Debug>(got: Option<[T; 4]>, want: Option<[T; 4]>) -> u32 {
         match (got, want) {
             (Some(g), Some(w)) => {
-                assert!(
-                    (0..4).all(|k| g[k] == w[k] || (nan(g[k]) && nan(w[k]))),
-                    "SSE2 {g:?}, reference {w:?}"
-                );
+                assert!(crate::test_util::same_bits(g, w), "SSE2 {g:?}, reference {w:?}");
                 0
             }
             (None, None) => 1,
@@ -299,7 +288,7 @@ mod from_unit_tests {
             let (a, b) = (a.map(|x| x as f32), b.map(|x| x as f32));
             let got = super::from_unit_fast_f32(a, b);
             let want = crate::construct::from_unit_fast_ref(a, b);
-            careful += same(got, want, f32::is_nan);
+            careful += same(got, want);
         }
         assert!(careful > 40_000 && careful < 150_000, "careful {careful}");
     }
@@ -310,7 +299,7 @@ mod from_unit_tests {
         for (a, b) in pairs(0xa54f_f53a_5f1d_36f1) {
             let got = super::from_unit_fast_f64(a, b);
             let want = crate::construct::from_unit_fast_ref(a, b);
-            careful += same(got, want, f64::is_nan);
+            careful += same(got, want);
         }
         assert!(careful > 40_000 && careful < 150_000, "careful {careful}");
     }
@@ -319,18 +308,15 @@ mod from_unit_tests {
 /// The SSE2 f32 from-to equals its scalar reference bit for bit.
 #[cfg(all(test, target_arch = "x86_64"))]
 mod from_to_tests {
+    use crate::test_util::{same_bits, xorshift};
+
     /// Random directions and lengths 2^-60 … 2^60 (so the squares span f32's range), exact
     /// and near (anti)parallel pairs, zeros, infinities and NaN: same bits (or both NaN), and
     /// the same `None` for the careful path.
     #[test]
     fn from_to_f32_matches_reference_bitwise() {
         let mut state = 0x6a09_e667_f3bc_c909u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || xorshift(&mut state);
         let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, 3e38, f32::INFINITY, f32::NAN];
         let (mut fast, mut careful) = (0, 0);
         for i in 0..300_000 {
@@ -351,8 +337,7 @@ mod from_to_tests {
             let want = crate::construct::from_to_fast_f32_ref(a, b);
             match (got, want) {
                 (Some(g), Some(w)) => {
-                    let same =
-                        (0..4).all(|k| g[k].to_bits() == w[k].to_bits() || (g[k].is_nan() && w[k].is_nan()));
+                    let same = same_bits(g, w);
                     assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
                     fast += 1;
                 }
@@ -368,12 +353,7 @@ mod from_to_tests {
     #[test]
     fn from_to_f64_matches_reference_bitwise() {
         let mut state = 0xbb67_ae85_84ca_a73bu64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || xorshift(&mut state);
         let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e300, f64::INFINITY, f64::NAN];
         let (mut fast, mut careful, mut obtuse) = (0, 0, 0);
         for i in 0..300_000 {
@@ -394,8 +374,7 @@ mod from_to_tests {
             let want = crate::construct::from_to_fast_ref(a, b);
             match (got, want) {
                 (Some(g), Some(w)) => {
-                    let same =
-                        (0..4).all(|k| g[k].to_bits() == w[k].to_bits() || (g[k].is_nan() && w[k].is_nan()));
+                    let same = same_bits(g, w);
                     assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
                     fast += 1;
                     obtuse += (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0) as u32;
@@ -915,11 +894,8 @@ pub(crate) fn estrin_lanes<const N: usize>(w: [f64; 2], c: &[[f64; 2]; N]) -> [f
 mod tests {
     use super::{inverse_in_range_f32_ref, normalize_in_range_f32_ref, SingleOps};
     use crate::quat::hamilton_product_scalar;
+    use crate::test_util::{same_bits, xorshift};
     use crate::Quat;
-
-    fn same_bits(a: [f32; 4], b: [f32; 4]) -> bool {
-        (0..4).all(|k| a[k].to_bits() == b[k].to_bits() || (a[k].is_nan() && b[k].is_nan()))
-    }
 
     /// The SIMD inverse and normalize (hot path and cold path) equal the scalar reference bit
     /// for bit: its hot formula where ‖q‖² is in range, the rescaling path elsewhere (zero,
@@ -929,9 +905,7 @@ mod tests {
         let specials = [0.0f32, -0.0, 1.0, -1.0, 0.5, 1e-40, 1e-16, 3e15, -3e38, f32::INFINITY, f32::NAN];
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            xorshift(&mut state);
             if state % 7 == 0 {
                 specials[(state >> 8) as usize % specials.len()]
             } else {
@@ -966,12 +940,7 @@ mod tests {
     fn nlerp_matches_reference_bitwise() {
         use crate::quat::nlerp_scalar;
         let mut state = 0x1234_5678_9abc_def1u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || xorshift(&mut state);
         let (mut flipped, mut cold, mut disagree) = (0, 0, 0);
         for i in 0..200_000 {
             let mut unit = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
@@ -1016,12 +985,7 @@ mod tests {
         use crate::quat::rotate_scalar;
         let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, f32::INFINITY, f32::NAN];
         let mut state = 0x3c6e_f372_fe94_f82bu64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = || xorshift(&mut state);
         for i in 0..200_000 {
             let mut unit = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
             let mut q = [unit(), unit(), unit(), unit()];
@@ -1037,10 +1001,7 @@ mod tests {
                 q[(k >> 4) % 4] = specials[(k >> 12) % specials.len()];
             }
             let (got, want) = (<f32 as SingleOps>::rotate(q, v), rotate_scalar(q, v));
-            for k in 0..3 {
-                let same = got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan());
-                assert!(same, "rotate({q:?}, {v:?}): {got:?}, reference {want:?}");
-            }
+            assert!(same_bits(got, want), "rotate({q:?}, {v:?}): {got:?}, reference {want:?}");
         }
     }
 
@@ -1050,9 +1011,7 @@ mod tests {
         let specials = [0.0f64, -0.0, 1.0, -1.0, 0.5, 1e-310, -3e307, f64::INFINITY, f64::NAN, 7.25e-3];
         let mut state = 0x6a09_e667_f3bc_c908u64;
         let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            xorshift(&mut state);
             if state % 5 == 0 {
                 specials[(state >> 8) as usize % specials.len()]
             } else {
@@ -1064,11 +1023,7 @@ mod tests {
             let b = [next(), next(), next(), next()];
             let simd = <f64 as SingleOps>::hamilton_product(a, b);
             let scalar = hamilton_product_scalar(a, b);
-            for k in 0..4 {
-                let same =
-                    simd[k].to_bits() == scalar[k].to_bits() || (simd[k].is_nan() && scalar[k].is_nan());
-                assert!(same, "lane {k}: {a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
-            }
+            assert!(same_bits(simd, scalar), "{a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
         }
     }
 
@@ -1078,9 +1033,7 @@ mod tests {
         let specials = [0.0f32, -0.0, 1.0, -1.0, 0.5, 1e-40, -3e38, f32::INFINITY, f32::NAN, 7.25e-3];
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
+            xorshift(&mut state);
             if state % 5 == 0 {
                 specials[(state >> 8) as usize % specials.len()]
             } else {
@@ -1092,11 +1045,7 @@ mod tests {
             let b = [next(), next(), next(), next()];
             let simd = <f32 as SingleOps>::hamilton_product(a, b);
             let scalar = hamilton_product_scalar(a, b);
-            for k in 0..4 {
-                let same =
-                    simd[k].to_bits() == scalar[k].to_bits() || (simd[k].is_nan() && scalar[k].is_nan());
-                assert!(same, "lane {k}: {a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
-            }
+            assert!(same_bits(simd, scalar), "{a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
         }
     }
 }
