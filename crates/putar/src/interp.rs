@@ -422,7 +422,7 @@ fn segment<T: Real>(segments: usize, u: T) -> (usize, T) {
 /// them, and its angular velocity *and* angular acceleration are continuous.
 ///
 /// `u` is clamped to [0, n − 3]. With fewer than four controls the last one is repeated
-/// (so one control gives that constant rotation); an empty slice gives NaN.
+/// (one control gives exactly that rotation at every u); an empty slice gives NaN.
 ///
 /// ```
 /// use putar::{cubic_bspline, DQuat};
@@ -435,6 +435,10 @@ pub fn cubic_bspline<T: Real>(controls: &[Quaternion<T>], u: T) -> Quaternion<T>
     let n = controls.len();
     if n == 0 || u.is_nan() {
         return Quaternion::NAN;
+    }
+    if n == 1 {
+        // Exactly the control: the general path would add rounding from log(c₀⁻¹c₀) ≈ 0.
+        return controls[0];
     }
     let segments = if n > 3 { n - 3 } else { 1 };
     let (i, t) = segment(segments, u);

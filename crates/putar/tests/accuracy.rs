@@ -13,29 +13,12 @@
 //! generated in f64 and rounded to the tested type.
 
 use putar::{Quaternion, Real, Vector3};
-use std::f64::consts::{FRAC_1_SQRT_2, PI, TAU};
+use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 const RANDOM_CASES: usize = 1_000_000;
 
 mod common;
 use common::Rng;
-
-impl Rng {
-    /// Shoemake's uniform random unit quaternion.
-    fn quat(&mut self) -> Quaternion<f64> {
-        let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        let (s2, c2) = (TAU * u2).sin_cos();
-        let (s3, c3) = (TAU * u3).sin_cos();
-        Quaternion::from_xyzw(a * s2, a * c2, b * s3, b * c3)
-    }
-    fn unit_vec(&mut self) -> Vector3<f64> {
-        let z = 2.0 * self.uniform() - 1.0;
-        let phi = TAU * self.uniform();
-        let r = (1.0 - z * z).sqrt();
-        Vector3::new(r * phi.cos(), r * phi.sin(), z)
-    }
-}
 
 /// Angle in radians between the rotations of q and r, measured in f64 (see the module docs).
 fn angle_error<T: Real>(q: Quaternion<T>, r: Quaternion<T>) -> f64 {

@@ -37,15 +37,6 @@ fn angle_f64<T: Real>(q: Quaternion<T>, r: Quaternion<T>) -> f64 {
 mod common;
 use common::Rng;
 
-impl Rng {
-    fn unit_vec(&mut self) -> Vector3<f64> {
-        let z = 2.0 * self.uniform() - 1.0;
-        let phi = 2.0 * PI * self.uniform();
-        let r = (1.0 - z * z).sqrt();
-        Vector3::new(r * phi.cos(), r * phi.sin(), z)
-    }
-}
-
 fn axes_and_diagonals<T: Real>() -> Vec<Vector3<T>> {
     let mut out = Vec::new();
     for (x, y, z) in [

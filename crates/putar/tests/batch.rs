@@ -21,12 +21,6 @@ impl Rng {
     fn signed_unit(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     }
-    fn normal(&mut self) -> f64 {
-        // Box–Muller.
-        let u1 = ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
-        let u2 = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
     fn unit_quat<T: Real>(&mut self) -> Quaternion<T> {
         let q = Quaternion::<f64>::from_xyzw(self.normal(), self.normal(), self.normal(), self.normal())
             .normalize();

@@ -24,17 +24,6 @@ fn simd_backends() -> Vec<Backend> {
     b
 }
 
-impl Rng {
-    fn normal(&mut self) -> f64 {
-        let u1 = ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
-        let u2 = self.uniform();
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-    fn quat(&mut self) -> Quaternion<f64> {
-        Quaternion::from_xyzw(self.normal(), self.normal(), self.normal(), self.normal()).normalize()
-    }
-}
-
 /// The middle angles at which `seq` is in gimbal lock.
 fn lock_middles(seq: EulerSeq) -> [f64; 2] {
     use std::f64::consts::{FRAC_PI_2, PI};

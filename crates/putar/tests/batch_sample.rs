@@ -13,17 +13,6 @@ use common::Rng;
 const LENGTHS: [usize; 6] = [0, 1, 7, 8, 9, 1023];
 const OFFSETS: [usize; 4] = [0, 1, 2, 3];
 
-impl Rng {
-    fn normal(&mut self) -> f64 {
-        let u1 = ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
-        let u2 = self.uniform();
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-    fn quat(&mut self) -> Quaternion<f64> {
-        Quaternion::from_xyzw(self.normal(), self.normal(), self.normal(), self.normal()).normalize()
-    }
-}
-
 fn pairs(rng: &mut Rng) -> Vec<(Quaternion<f64>, Quaternion<f64>)> {
     let mut v = Vec::new();
     for _ in 0..6 {

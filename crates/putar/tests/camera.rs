@@ -10,15 +10,6 @@ use std::f64::consts::PI;
 mod common;
 use common::Rng;
 
-impl Rng {
-    fn quat(&mut self) -> DQuat {
-        // Shoemake's uniform random rotation.
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
-}
-
 #[test]
 fn full_mouse_sweep_never_nan_never_flips() {
     let mut cam = ThirdPersonCamera::new(Vec3::new(0.0, 1.0, 0.0), 4.0);

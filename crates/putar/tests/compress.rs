@@ -3,18 +3,10 @@
 //! round trip of the index and of the signs, validation of bit patterns.
 
 use putar::{DQuat, Quat};
-use std::f64::consts::{FRAC_1_SQRT_2, PI};
+use std::f64::consts::FRAC_1_SQRT_2;
 
 mod common;
 use common::Rng;
-
-impl Rng {
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
-}
 
 /// Edge cases: identity, axis half-turns, ties between the largest components, all equal,
 /// components at exactly ±1/√2, tiny components, with every sign pattern.

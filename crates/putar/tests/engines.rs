@@ -14,20 +14,6 @@ impl Rng {
     fn vec(&mut self) -> DVec3 {
         DVec3::new(self.range(-2.0, 2.0), self.range(-2.0, 2.0), self.range(-2.0, 2.0))
     }
-    fn quat(&mut self) -> DQuat {
-        loop {
-            let q = DQuat::from_xyzw(
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            );
-            let n = q.length_squared();
-            if n > 1e-3 && n <= 1.0 {
-                return q.normalize();
-            }
-        }
-    }
 }
 
 #[test]

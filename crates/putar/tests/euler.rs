@@ -7,24 +7,6 @@ use std::f64::consts::{FRAC_PI_2, PI};
 mod common;
 use common::Rng;
 
-impl Rng {
-    /// Uniform in [lo, hi).
-    fn quat(&mut self) -> DQuat {
-        loop {
-            let q = DQuat::from_xyzw(
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            );
-            let n = q.length_squared();
-            if n > 1e-3 && n <= 1.0 {
-                return q.normalize();
-            }
-        }
-    }
-}
-
 /// |a − b| modulo 2π.
 fn angle_diff(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(2.0 * PI);

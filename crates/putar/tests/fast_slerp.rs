@@ -1,38 +1,22 @@
 //! The fast trigonometry-free slerp: its error bound, swept densely over the input angle and t,
 //! against an exact f64 slerp.
 
-use putar::{DQuat, DVec3, Quat};
+use putar::{DQuat, Quat};
 use std::f64::consts::PI;
 
 mod common;
 use common::Rng;
 
-impl Rng {
-    fn unit_vec(&mut self) -> DVec3 {
-        loop {
-            let v = DVec3::new(
-                self.uniform() * 2.0 - 1.0,
-                self.uniform() * 2.0 - 1.0,
-                self.uniform() * 2.0 - 1.0,
-            );
-            let l = v.length();
-            if l > 0.1 && l <= 1.0 {
-                return v / l;
-            }
-        }
-    }
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
-}
-
 /// Exact shortest-path slerp in f64, written independently of the library: the relative
 /// rotation's axis-angle, scaled.
 fn exact(a: DQuat, b: DQuat, t: f64) -> DQuat {
+    slerp_way(a, b, t, true)
+}
+
+/// The f64 slerp the short way round (`short`) or the long way.
+fn slerp_way(a: DQuat, b: DQuat, t: f64, short: bool) -> DQuat {
     let r = a.conjugate() * b;
-    let r = if r.w < 0.0 { -r } else { r };
+    let r = if (r.w < 0.0) == short { -r } else { r };
     let v = r.xyz();
     let n = v.length();
     if n == 0.0 {
@@ -40,6 +24,18 @@ fn exact(a: DQuat, b: DQuat, t: f64) -> DQuat {
     }
     let half = n.atan2(r.w) * t;
     a * DQuat::from_scalar_vector(half.cos(), v * (half.sin() / n))
+}
+
+/// Angle error of `q` against the exact slerp of (a, b) at t. Where a and b are within rounding
+/// of a half-turn apart (a·b ≈ 0), both ways round are shortest and f32 and f64 may round the
+/// dot to opposite signs, so the error is against the nearer of the two.
+fn error_vs_exact(q: DQuat, a: DQuat, b: DQuat, t: f64) -> f64 {
+    let e = q.angle_between(exact(a, b, t));
+    if a.dot(b).abs() < 1e-6 {
+        e.min(q.angle_between(slerp_way(a, b, t, false)))
+    } else {
+        e
+    }
 }
 
 /// Sweeps the rotation angle between the inputs over [0, π] (n_angle steps, plus the ends and
@@ -59,10 +55,10 @@ fn sweep(n_angle: usize, n_t: usize, seed: u64) -> (f64, f64, f64, f64) {
         for j in 0..=n_t {
             let t = j as f64 / n_t as f64;
             let q = a.slerp_fast(b, t);
-            e64 = e64.max(q.angle_between(exact(a, b, t)));
+            e64 = e64.max(error_vs_exact(q, a, b, t));
             n64 = n64.max((q.length() - 1.0).abs());
             let q32 = a32.slerp_fast(b32, t as f32).cast::<f64>();
-            e32 = e32.max(q32.angle_between(exact(a3, b3, t)));
+            e32 = e32.max(error_vs_exact(q32, a3, b3, t));
             n32 = n32.max((q32.length() - 1.0).abs());
         }
     }
@@ -95,9 +91,9 @@ fn error_bound_dense_in_t_where_the_error_peaks() {
         let (a3, b3) = (a32.cast::<f64>(), b32.cast::<f64>());
         for j in 0..=1000 {
             let t = j as f64 / 1000.0;
-            e64 = e64.max(a.slerp_fast(b, t).angle_between(exact(a, b, t)));
+            e64 = e64.max(error_vs_exact(a.slerp_fast(b, t), a, b, t));
             let q32 = a32.slerp_fast(b32, t as f32).cast::<f64>();
-            e32 = e32.max(q32.angle_between(exact(a3, b3, t)));
+            e32 = e32.max(error_vs_exact(q32, a3, b3, t));
         }
     }
     println!("where the error peaks: f64 {e64:e} rad, f32 {e32:e} rad");

@@ -10,16 +10,6 @@ use std::f64::consts::PI;
 mod common;
 use common::Rng;
 
-impl Rng {
-    /// Uniform on the unit sphere.
-    fn unit_vec(&mut self) -> Vector3<f64> {
-        let z = 2.0 * self.uniform() - 1.0;
-        let phi = 2.0 * PI * self.uniform();
-        let r = (1.0 - z * z).sqrt();
-        Vector3::new(r * phi.cos(), r * phi.sin(), z)
-    }
-}
-
 macro_rules! both {
     ($name:ident, $body:ident) => {
         #[test]

@@ -8,11 +8,6 @@ mod common;
 use common::Rng;
 
 impl Rng {
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
     fn sign(&mut self, q: DQuat) -> DQuat {
         if self.uniform() < 0.5 {
             -q

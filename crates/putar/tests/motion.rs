@@ -12,11 +12,6 @@ impl Rng {
     fn vec(&mut self, r: f64) -> DVec3 {
         DVec3::new(self.range(-r, r), self.range(-r, r), self.range(-r, r))
     }
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
     /// Step sizes in [1 ms, 50 ms] summing to exactly `total`.
     fn dts(&mut self, total: f64) -> Vec<f64> {
         let mut out = Vec::new();

@@ -23,22 +23,9 @@ mod common;
 use common::Rng;
 
 impl Rng {
-    fn quat<T: Real>(&mut self) -> Quaternion<T> {
-        let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        let (s2, c2) = (TAU * u2).sin_cos();
-        let (s3, c3) = (TAU * u3).sin_cos();
-        Quaternion::from_xyzw(a * s2, a * c2, b * s3, b * c3).cast::<T>()
-    }
-    fn unit_vec<T: Real>(&mut self) -> Vector3<T> {
-        let z = 2.0 * self.uniform() - 1.0;
-        let phi = TAU * self.uniform();
-        let r = (1.0 - z * z).sqrt();
-        Vector3::new(r * phi.cos(), r * phi.sin(), z).cast::<T>().normalize()
-    }
     fn vector<T: Real>(&mut self) -> Vector3<T> {
         let len = 10f64.powf(4.0 * self.uniform() - 2.0);
-        self.unit_vec::<f64>().cast::<T>() * <T as Real>::from_f64(len)
+        self.unit_vec().cast::<T>() * <T as Real>::from_f64(len)
     }
 }
 
@@ -101,7 +88,7 @@ fn product<T: Float>() {
     let mut rng = Rng(100);
     let mut worst: f64 = 0.0;
     for _ in 0..N {
-        let (a, b) = (rng.quat::<T>(), rng.quat::<T>());
+        let (a, b) = (rng.quat().cast::<T>(), rng.quat().cast::<T>());
         let na_ab = from_na(&(to_na(a) * to_na(b)));
         worst = worst.max(qdiff(a * b, na_ab));
     }
@@ -114,7 +101,7 @@ fn rotation<T: Float>() {
     let mut rng = Rng(101);
     let mut worst: f64 = 0.0;
     for _ in 0..N {
-        let (q, v) = (rng.quat::<T>(), rng.vector::<T>());
+        let (q, v) = (rng.quat().cast::<T>(), rng.vector::<T>());
         let theirs = vec_from_na(&(to_na(q) * vec_to_na(v)));
         worst = worst.max(vdiff(q * v, theirs) / v.cast::<f64>().length());
     }
@@ -126,7 +113,7 @@ fn to_matrix<T: Float>() {
     let mut rng = Rng(102);
     let mut worst: f64 = 0.0;
     for _ in 0..N {
-        let q = rng.quat::<T>();
+        let q = rng.quat().cast::<T>();
         let theirs = to_na(q).to_rotation_matrix().into_inner();
         let ours = mat_to_na(&q.to_mat3());
         for (a, b) in ours.iter().zip(theirs.iter()) {
@@ -143,7 +130,7 @@ fn from_matrix<T: Float>() {
     let mut rng = Rng(103);
     let mut worst: f64 = 0.0;
     for _ in 0..N {
-        let m = rng.quat::<T>().to_mat3();
+        let m = rng.quat().cast::<T>().to_mat3();
         let theirs =
             na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(mat_to_na(&m)));
         worst = worst.max(qdiff_pm(Quaternion::from_mat3(&m), from_na(&theirs)));
@@ -156,7 +143,7 @@ fn from_axis_angle<T: Float>() {
     let mut rng = Rng(104);
     let mut worst: f64 = 0.0;
     for _ in 0..N {
-        let axis = rng.unit_vec::<T>();
+        let axis = rng.unit_vec().cast::<T>().normalize();
         let angle = <T as Real>::from_f64(2.0 * TAU * rng.uniform() - TAU);
         let ours = Quaternion::from_axis_angle(axis, angle);
         let theirs = na::UnitQuaternion::from_axis_angle(&na::Unit::new_unchecked(vec_to_na(axis)), angle);
@@ -172,7 +159,7 @@ fn to_axis_angle<T: Float>() {
     let mut rng = Rng(105);
     let (mut worst, mut worst_angle): (f64, f64) = (0.0, 0.0);
     for _ in 0..N {
-        let q = rng.quat::<T>();
+        let q = rng.quat().cast::<T>();
         let (axis, angle) = q.to_axis_angle();
         let (na_axis, na_angle) = to_na(q).axis_angle().expect("random q is not the identity");
         worst = worst.max(vdiff(axis * angle, vec_from_na(&na_axis.into_inner()) * na_angle));
@@ -203,13 +190,13 @@ fn slerp<T: Float>() {
     let mut rng = Rng(106);
     let (mut worst_na, mut worst_oracle, mut worst_na_vs_oracle, mut declined) = (0f64, 0f64, 0f64, 0usize);
     for i in 0..N {
-        let a = rng.quat::<T>();
+        let a = rng.quat().cast::<T>();
         // One in ten pairs is close (within 1e-4..1e-1 rad), to exercise small θ.
         let b = if i % 10 == 0 {
             let small = <T as Real>::from_f64(10f64.powf(-4.0 + 3.0 * rng.uniform()));
-            a * Quaternion::from_axis_angle(rng.unit_vec::<T>(), small)
+            a * Quaternion::from_axis_angle(rng.unit_vec().cast::<T>().normalize(), small)
         } else {
-            rng.quat::<T>()
+            rng.quat().cast::<T>()
         };
         let t = <T as Real>::from_f64(rng.uniform());
         let ours = a.slerp(b, t);

@@ -10,21 +10,6 @@ mod common;
 use common::Rng;
 
 impl Rng {
-    fn unit_vec(&mut self) -> DVec3 {
-        loop {
-            let v = DVec3::new(self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0));
-            let l = v.length();
-            if l > 0.1 && l <= 1.0 {
-                return v / l;
-            }
-        }
-    }
-    /// Uniform on S³ (Shoemake).
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
     /// Independent pairs, and pairs 1e-8…1e-1 rad apart with either sign of the second.
     fn pair(&mut self, i: usize) -> (DQuat, DQuat) {
         let a = self.quat();

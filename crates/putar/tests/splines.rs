@@ -2,26 +2,11 @@
 //! continuity measured by finite differences, not assumed.
 
 use putar::{catmull_rom, cubic_bspline, DQuat, DVec3};
-use std::f64::consts::PI;
 
 mod common;
 use common::Rng;
 
 impl Rng {
-    fn unit_vec(&mut self) -> DVec3 {
-        loop {
-            let v = DVec3::new(self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0));
-            let l = v.length();
-            if l > 0.1 && l <= 1.0 {
-                return v / l;
-            }
-        }
-    }
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
     /// A key sequence whose steps are at most `max_step` radians, with random signs.
     fn keys(&mut self, n: usize, max_step: f64) -> Vec<DQuat> {
         let mut q = self.quat();

@@ -3,17 +3,11 @@
 
 use putar::track::{Interpolation, RotationTrack};
 use putar::{DQuat, DVec3, Error, Quat};
-use std::f64::consts::PI;
 
 mod common;
 use common::Rng;
 
 impl Rng {
-    fn quat(&mut self) -> DQuat {
-        let (u1, u2, u3) = (self.uniform(), self.uniform() * 2.0 * PI, self.uniform() * 2.0 * PI);
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        DQuat::from_xyzw(a * u2.sin(), a * u2.cos(), b * u3.sin(), b * u3.cos())
-    }
     fn times(&mut self, n: usize) -> Vec<f64> {
         let mut t = self.uniform() * 2.0 - 1.0;
         (0..n)

@@ -3,6 +3,9 @@
 // Each test crate uses a different subset of these.
 #![allow(dead_code)]
 
+use putar::{DQuat, DVec3};
+use std::f64::consts::TAU;
+
 /// SplitMix64: a small deterministic generator, so every random test is reproducible and no
 /// test needs an extra dependency. Test files add their own samplers in `impl Rng` blocks.
 pub struct Rng(pub u64);
@@ -25,5 +28,29 @@ impl Rng {
     /// Uniform in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.uniform()
+    }
+
+    /// Standard normal (Box–Muller).
+    pub fn normal(&mut self) -> f64 {
+        let u1 = ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
+        let u2 = self.uniform();
+        (-2.0 * u1.ln()).sqrt() * (TAU * u2).cos()
+    }
+
+    /// Uniform random unit quaternion (Shoemake's method).
+    pub fn quat(&mut self) -> DQuat {
+        let (u1, u2, u3) = (self.uniform(), self.uniform(), self.uniform());
+        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+        let (s2, c2) = (TAU * u2).sin_cos();
+        let (s3, c3) = (TAU * u3).sin_cos();
+        DQuat::from_xyzw(a * s2, a * c2, b * s3, b * c3)
+    }
+
+    /// Uniform on the unit sphere: z uniform in [−1, 1], longitude uniform.
+    pub fn unit_vec(&mut self) -> DVec3 {
+        let z = 2.0 * self.uniform() - 1.0;
+        let phi = TAU * self.uniform();
+        let r = (1.0 - z * z).sqrt();
+        DVec3::new(r * phi.cos(), r * phi.sin(), z)
     }
 }
