@@ -35,31 +35,7 @@ fn angle_f64<T: Real>(q: Quaternion<T>, r: Quaternion<T>) -> f64 {
 }
 
 mod common;
-use common::Rng;
-
-fn axes_and_diagonals<T: Real>() -> Vec<Vector3<T>> {
-    let mut out = Vec::new();
-    for (x, y, z) in [
-        (1.0, 0.0, 0.0),
-        (0.0, 1.0, 0.0),
-        (0.0, 0.0, 1.0),
-        (1.0, 1.0, 0.0),
-        (1.0, -1.0, 0.0),
-        (0.0, 1.0, 1.0),
-        (0.0, 1.0, -1.0),
-        (1.0, 0.0, 1.0),
-        (-1.0, 0.0, 1.0),
-        (1.0, 1.0, 1.0),
-        (-1.0, 1.0, 1.0),
-        (1.0, -1.0, 1.0),
-        (1.0, 1.0, -1.0),
-    ] {
-        let a = v::<T>(x, y, z).normalize();
-        out.push(a);
-        out.push(-a);
-    }
-    out
-}
+use common::{axes_and_diagonals, Rng};
 
 macro_rules! both {
     ($name:ident, $body:ident) => {

@@ -8,7 +8,7 @@ use putar::{Quaternion, Real, Vector3};
 use std::f64::consts::PI;
 
 mod common;
-use common::Rng;
+use common::{axes_and_diagonals, Rng};
 
 macro_rules! both {
     ($name:ident, $body:ident) => {
@@ -141,26 +141,6 @@ fn near_antiparallel<T: Real>() {
     );
 }
 both!(from_unit_vectors_near_antiparallel, near_antiparallel);
-
-fn axes_and_diagonals<T: Real>() -> Vec<Vector3<T>> {
-    let mut out = Vec::new();
-    for (x, y, z) in [
-        (1.0, 0.0, 0.0),
-        (0.0, 1.0, 0.0),
-        (0.0, 0.0, 1.0),
-        (1.0, 1.0, 0.0),
-        (1.0, -1.0, 0.0),
-        (0.0, 1.0, 1.0),
-        (1.0, 0.0, -1.0),
-        (1.0, 1.0, 1.0),
-        (-1.0, 2.0, -3.0),
-    ] {
-        let v = Vector3::<f64>::new(x, y, z).normalize();
-        out.push(unit::<T>(v));
-        out.push(unit::<T>(-v));
-    }
-    out
-}
 
 /// Exactly opposite vectors: a half turn (w = 0) about an axis perpendicular to `from`, the
 /// same one `from_to_rotation` picks, that maps `from` to `to`.

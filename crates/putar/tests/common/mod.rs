@@ -3,7 +3,7 @@
 // Each test crate uses a different subset of these.
 #![allow(dead_code)]
 
-use putar::{DQuat, DVec3};
+use putar::{DQuat, DVec3, Real, Vector3};
 use std::f64::consts::TAU;
 
 /// SplitMix64: a small deterministic generator, so every random test is reproducible and no
@@ -53,4 +53,33 @@ impl Rng {
         let r = (1.0 - z * z).sqrt();
         DVec3::new(r * phi.cos(), r * phi.sin(), z)
     }
+}
+
+/// The coordinate axes, face and body diagonals and one skew direction, each with its
+/// negation, as unit vectors in `T` (normalised in f64, then again in `T`): the directions
+/// where half turns and antiparallel pairs are most likely to hit an exact zero.
+pub fn axes_and_diagonals<T: Real>() -> Vec<Vector3<T>> {
+    let mut out = Vec::new();
+    for (x, y, z) in [
+        (1.0, 0.0, 0.0),
+        (0.0, 1.0, 0.0),
+        (0.0, 0.0, 1.0),
+        (1.0, 1.0, 0.0),
+        (1.0, -1.0, 0.0),
+        (0.0, 1.0, 1.0),
+        (0.0, 1.0, -1.0),
+        (1.0, 0.0, 1.0),
+        (-1.0, 0.0, 1.0),
+        (1.0, 0.0, -1.0),
+        (1.0, 1.0, 1.0),
+        (-1.0, 1.0, 1.0),
+        (1.0, -1.0, 1.0),
+        (1.0, 1.0, -1.0),
+        (-1.0, 2.0, -3.0),
+    ] {
+        let v = Vector3::<f64>::new(x, y, z).normalize();
+        out.push(v.cast::<T>().normalize());
+        out.push((-v).cast::<T>().normalize());
+    }
+    out
 }
