@@ -10,7 +10,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use numpy::ndarray::IxDyn;
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::{PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use putar::batch::Batch;
 use putar::{DMat3, DQuat, DVec3, EulerSeq};
 use pyo3::exceptions::PyValueError;
@@ -254,10 +254,47 @@ fn scipy_sign(m: &DMat3, q: DQuat) -> DQuat {
     }
 }
 
-/// Quaternions of matrices (…, 3, 3). Returns (quats, first index with det ≤ 0 or −1, first
-/// index with non-finite entries or −1). Matrices that are orthogonal to scipy's tolerance
-/// (M Mᵀ ≈ I with rtol 1e-5, atol 1e-12) use the exact Shepperd conversion, others the nearest
-/// rotation (orthogonal polar factor); `assume_valid` skips the checks.
+/// Why `from_matrix` cannot convert a matrix (the Python layer raises scipy's errors).
+enum MatrixFault {
+    /// An entry is NaN or infinite.
+    NonFinite,
+    /// det ≤ 0: a reflection or a singular matrix.
+    Determinant,
+}
+
+/// One matrix's quaternion, shared by the batch and the single-rotation paths so both give
+/// the same bits. Orthogonal matrices (scipy's tolerance: M Mᵀ ≈ I with rtol 1e-5, atol
+/// 1e-12) use the exact Shepperd conversion, others the nearest rotation (orthogonal polar
+/// factor); `assume_valid` skips the checks.
+fn matrix_quat(mat: &DMat3, assume_valid: bool) -> Result<DQuat, MatrixFault> {
+    if assume_valid {
+        return Ok(scipy_sign(mat, DQuat::from_mat3(mat).normalize()));
+    }
+    if !mat.is_finite() {
+        return Err(MatrixFault::NonFinite);
+    }
+    if mat.determinant() <= 0.0 {
+        return Err(MatrixFault::Determinant);
+    }
+    let g = *mat * mat.transpose();
+    let mut ortho = true;
+    for r in 0..3 {
+        for c in 0..3 {
+            let e = if r == c { 1.0 } else { 0.0 };
+            if !((g.get(r, c) - e).abs() <= 1e-12 + 1e-5 * e) {
+                ortho = false;
+            }
+        }
+    }
+    Ok(if ortho {
+        scipy_sign(mat, DQuat::from_mat3(mat).normalize())
+    } else {
+        DQuat::from_mat3_nearest(mat).unwrap_or(DQuat::NAN)
+    })
+}
+
+/// Quaternions of matrices (…, 3, 3) (see `matrix_quat`). Returns (quats, first index with
+/// det ≤ 0 or −1, first index with non-finite entries or −1).
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> PyResult<(Out<'py>, i64, i64)> {
     let m = data(&matrix, 9, "matrix")?;
@@ -266,7 +303,6 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
         return Err(PyValueError::new_err("matrix: expected shape (..., 3, 3)"));
     }
     let lead = &sh[..sh.len() - 2];
-    let n = m.len() / 9;
     let out = new_out(py, &with_tail(lead, &[4]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
@@ -274,36 +310,16 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
     let bad_fin = std::sync::atomic::AtomicI64::new(i64::MAX);
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
-            let mat = mat_at(m, i);
-            if assume_valid {
-                put_quat(o, scipy_sign(&mat, DQuat::from_mat3(&mat).normalize()));
-                return;
-            }
-            if !mat.is_finite() {
-                bad_fin.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
-                put_quat(o, DQuat::NAN);
-                return;
-            }
-            let det = mat.determinant();
-            if det <= 0.0 {
-                bad_det.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
-                put_quat(o, DQuat::NAN);
-                return;
-            }
-            let g = mat * mat.transpose();
-            let mut ortho = true;
-            for r in 0..3 {
-                for c in 0..3 {
-                    let e = if r == c { 1.0 } else { 0.0 };
-                    if !((g.get(r, c) - e).abs() <= 1e-12 + 1e-5 * e) {
-                        ortho = false;
-                    }
+            let q = match matrix_quat(&mat_at(m, i), assume_valid) {
+                Ok(q) => q,
+                Err(MatrixFault::NonFinite) => {
+                    bad_fin.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
+                    DQuat::NAN
                 }
-            }
-            let q = if ortho {
-                scipy_sign(&mat, DQuat::from_mat3(&mat).normalize())
-            } else {
-                DQuat::from_mat3_nearest(&mat).unwrap_or(DQuat::NAN)
+                Err(MatrixFault::Determinant) => {
+                    bad_det.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
+                    DQuat::NAN
+                }
             };
             put_quat(o, q);
         })
@@ -317,7 +333,6 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
             v
         }
     };
-    let _ = n;
     Ok((out, f(bad_det), f(bad_fin)))
 }
 
@@ -568,6 +583,24 @@ fn power<'py>(py: Python<'py>, quat: Arr<'py>, n: f64) -> PyResult<Out<'py>> {
     Ok(out)
 }
 
+/// The relative rotation of keys i and i + 1 as (unit axis, angle in [0, π]).
+fn key_delta(k: &[f64], i: usize) -> (DVec3, f64) {
+    (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_axis_angle()
+}
+
+/// Index of the segment holding time `x`: the last i with times[i] <= x, clamped to a valid
+/// segment (at least 2 key times).
+fn segment_of(tk: &[f64], x: f64) -> usize {
+    tk.partition_point(|&v| v < x).saturating_sub(1).min(tk.len() - 2)
+}
+
+/// Slerp inside segment `seg` (with its `key_delta`) at time `x`, for 3 or more keys.
+fn slerp_in_segment(k: &[f64], tk: &[f64], seg: usize, delta: (DVec3, f64), x: f64) -> DQuat {
+    let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
+    let (axis, angle) = delta;
+    (quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha)).normalize()
+}
+
 /// Slerp through key rotations at strictly increasing `times`, evaluated at `t` (all inside
 /// [times[0], times[-1]]; checked by the caller). Segment i uses keys i, i+1 with the relative
 /// rotation's rotation vector scaled by the fraction, as scipy does.
@@ -582,8 +615,7 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
     }
     // Per segment: the relative rotation as (unit axis, angle in [0, π]); then each sample is
     // one sin/cos (from_axis_angle) and one product.
-    let deltas: Vec<(DVec3, f64)> =
-        (0..nk - 1).map(|i| (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_axis_angle()).collect();
+    let deltas: Vec<(DVec3, f64)> = (0..nk - 1).map(|i| key_delta(k, i)).collect();
     let out = new_out(py, &[tt.len(), 4]);
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
@@ -614,13 +646,8 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
     }
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
-            let x = tt[i];
-            // index of the segment: last i with times[i] <= x, clamped to a valid segment.
-            let seg = tk.partition_point(|&v| v < x).saturating_sub(1).min(nk - 2);
-            let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
-            let (axis, angle) = deltas[seg];
-            let q = quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha);
-            put_quat(o, q.normalize())
+            let seg = segment_of(tk, tt[i]);
+            put_quat(o, slerp_in_segment(k, tk, seg, deltas[seg], tt[i]))
         })
     });
     drop(w);
@@ -971,6 +998,212 @@ fn fast_mul<'py>(
     make_single(cls, (a * b).normalize()).map(Some)
 }
 
+/// The truth value of a Python object (`degrees`, `canonical`, … accept any object, as in
+/// scipy); an object whose `__bool__` raises sends the call to the general path.
+fn truthy(obj: &Bound<'_, PyAny>) -> Option<bool> {
+    obj.is_truthy().ok()
+}
+
+/// A 3-letter Euler sequence given as a str ("xyz", "ZXZ", …); None for anything else, so the
+/// general path raises scipy's error for it.
+fn seq3(seq: &Bound<'_, PyAny>) -> Option<EulerSeq> {
+    let s = seq.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()?;
+    if s.len() != 3 {
+        return None;
+    }
+    s.parse::<EulerSeq>().ok()
+}
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// A fresh float64 numpy array of shape `shape` holding `v` (row-major).
+fn array_of<'py>(py: Python<'py>, shape: &[usize], v: &[f64]) -> PyResult<Bound<'py, PyAny>> {
+    let out = new_out(py, shape);
+    // SAFETY: `out` was just created and is not shared yet; its length is the product of
+    // `shape`, which the callers make equal to v.len() (checked by copy_from_slice).
+    unsafe { out.as_slice_mut() }.map_err(|e| PyValueError::new_err(e.to_string()))?.copy_from_slice(v);
+    Ok(out.into_any())
+}
+
+/// `Rotation.from_matrix` for one float64 (3, 3) C-contiguous matrix; None otherwise and for
+/// the matrices the general path reports (non-finite, det ≤ 0).
+#[pyfunction]
+fn fast_from_matrix<'py>(
+    cls: &Bound<'py, PyAny>,
+    matrix: &Bound<'py, PyAny>,
+    assume_valid: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Ok(a) = matrix.downcast::<numpy::PyArray2<f64>>() else { return Ok(None) };
+    if a.shape() != [3, 3] || !a.is_c_contiguous() {
+        return Ok(None);
+    }
+    let Some(assume_valid) = truthy(assume_valid) else { return Ok(None) };
+    // SAFETY: a C-contiguous f64 array of 9 elements, read while holding the GIL (no Rust
+    // code holds a mutable borrow of a Python-visible array then).
+    let Ok(m) = (unsafe { a.as_slice() }) else { return Ok(None) };
+    match matrix_quat(&mat_at(m, 0), assume_valid) {
+        Ok(q) => make_single(cls, q).map(Some),
+        Err(_) => Ok(None),
+    }
+}
+
+/// `Rotation.from_euler` for a 3-letter sequence and 3 angles (float64 (3,) array or a
+/// list/tuple of numbers): the same batch kernel on one item; None otherwise.
+#[pyfunction]
+fn fast_from_euler<'py>(
+    cls: &Bound<'py, PyAny>,
+    seq: &Bound<'py, PyAny>,
+    angles: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(s), Some(mut a)) = (seq3(seq), small_floats::<3>(angles)) else { return Ok(None) };
+    let Some(degrees) = truthy(degrees) else { return Ok(None) };
+    if degrees {
+        a = [a[0] * DEG, a[1] * DEG, a[2] * DEG];
+    }
+    let mut q = [DQuat::IDENTITY];
+    if Batch::best().euler_to_quats(s, &[a], &mut q).is_err() {
+        return Ok(None);
+    }
+    make_single(cls, q[0]).map(Some)
+}
+
+/// `Rotation.as_euler` of a single rotation in a 3-letter sequence: the same batch kernel on
+/// one item; None otherwise and at gimbal lock (the general path warns).
+#[pyfunction]
+fn fast_as_euler<'py>(
+    rot: &Bound<'py, PyAny>,
+    seq: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(s)) = (single_quat(rot), seq3(seq)) else { return Ok(None) };
+    let Some(degrees) = truthy(degrees) else { return Ok(None) };
+    let mut e = [[0.0; 3]];
+    match Batch::best().quats_to_euler(s, &[q], &mut e) {
+        Ok(0) => {}
+        _ => return Ok(None),
+    }
+    let mut e = e[0];
+    if degrees {
+        let scale = 180.0 / std::f64::consts::PI;
+        e = [e[0] * scale, e[1] * scale, e[2] * scale];
+    }
+    array_of(rot.py(), &[3], &e).map(Some)
+}
+
+/// `Rotation.as_quat` of a single rotation: a (4,) array; None otherwise.
+#[pyfunction]
+fn fast_as_quat<'py>(
+    rot: &Bound<'py, PyAny>,
+    canonical: &Bound<'py, PyAny>,
+    scalar_first: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(mut q) = single_quat(rot) else { return Ok(None) };
+    let (Some(canonical), Some(scalar_first)) = (truthy(canonical), truthy(scalar_first)) else {
+        return Ok(None);
+    };
+    if canonical {
+        q = q.canonical();
+    }
+    let v = if scalar_first { q.to_wxyz_array() } else { q.to_array() };
+    array_of(rot.py(), &[4], &v).map(Some)
+}
+
+/// `Rotation.as_matrix` of a single rotation: a (3, 3) array; None otherwise.
+#[pyfunction]
+fn fast_as_matrix<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    let r = q.to_mat3_homogeneous().to_rows();
+    let v = [r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]];
+    array_of(rot.py(), &[3, 3], &v).map(Some)
+}
+
+/// `Rotation.inv` of a single rotation; None otherwise.
+#[pyfunction]
+fn fast_inv<'py>(cls: &Bound<'py, PyAny>, rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    make_single(cls, q.conjugate()).map(Some)
+}
+
+/// `Rotation.magnitude` of a single rotation as a numpy float64 scalar (what indexing the
+/// general path's (1,) result gives, and what scipy returns); None otherwise.
+#[pyfunction]
+fn fast_magnitude<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    let py = rot.py();
+    let mut x = q.angle();
+    let descr = numpy::dtype::<f64>(py);
+    // SAFETY: PyArray_Scalar copies one f64 from `x` into a new numpy scalar of dtype float64
+    // (no base object, descr is borrowed, not stolen); it returns a new reference or NULL
+    // with an exception set, which from_owned_ptr_or_err turns into a PyErr.
+    let obj = unsafe {
+        let p = numpy::PY_ARRAY_API.PyArray_Scalar(
+            py,
+            (&mut x as *mut f64).cast(),
+            descr.as_dtype_ptr(),
+            std::ptr::null_mut(),
+        );
+        Bound::from_owned_ptr_or_err(py, p)?
+    };
+    Ok(Some(obj))
+}
+
+/// A Python float (or float subclass such as numpy.float64) or int as f64.
+fn scalar_of(obj: &Bound<'_, PyAny>) -> Option<f64> {
+    if let Ok(f) = obj.downcast::<pyo3::types::PyFloat>() {
+        return Some(f.value());
+    }
+    if obj.is_exact_instance_of::<pyo3::types::PyInt>() {
+        return obj.extract::<f64>().ok();
+    }
+    None
+}
+
+/// `Slerp.__call__` at one scalar time inside [times[0], times[-1]]: keys (k, 4) and times
+/// (k,) as stored by `Slerp`, the same computation as `slerp` on one item; None otherwise
+/// (arrays of times, times out of range or NaN: the general path handles or reports them).
+#[pyfunction]
+fn fast_slerp<'py>(
+    cls: &Bound<'py, PyAny>,
+    keys: &Bound<'py, PyAny>,
+    times: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(x) = scalar_of(t) else { return Ok(None) };
+    let (Ok(ka), Ok(ta)) = (keys.downcast::<numpy::PyArray2<f64>>(), times.downcast::<numpy::PyArray1<f64>>())
+    else {
+        return Ok(None);
+    };
+    if !ka.is_c_contiguous() || !ta.is_contiguous() {
+        return Ok(None);
+    }
+    // SAFETY: contiguous f64 arrays read while holding the GIL (no Rust code holds a mutable
+    // borrow of a Python-visible array then).
+    let (Ok(k), Ok(tk)) = (unsafe { ka.as_slice() }, unsafe { ta.as_slice() }) else { return Ok(None) };
+    let nk = tk.len();
+    if nk < 2 || k.len() != 4 * nk || ka.shape()[1] != 4 {
+        return Ok(None);
+    }
+    // `!(a >= b)` sends NaN to the general path, which raises the range error for it.
+    if !(x >= tk[0]) || !(x <= tk[nk - 1]) {
+        return Ok(None);
+    }
+    let q = if nk == 2 {
+        // As `slerp`'s one-segment branch: the pair kernel at the fraction.
+        let (t0, dt) = (tk[0], tk[1] - tk[0]);
+        let u = if t0 == 0.0 && dt == 1.0 { x } else { (x - t0) / dt };
+        let mut o = [DQuat::IDENTITY];
+        if Batch::best().slerp_pair_at(quat_at(k, 0), quat_at(k, 1), &[u], &mut o).is_err() {
+            return Ok(None);
+        }
+        o[0]
+    } else {
+        let seg = segment_of(tk, x);
+        slerp_in_segment(k, tk, seg, key_delta(k, seg), x)
+    };
+    make_single(cls, q).map(Some)
+}
+
 // ---------------------------------------------------------------------------------------
 // Extras scipy does not have: swing–twist, engine frames and Euler presets.
 
@@ -1262,6 +1495,14 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fast_from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(fast_apply, m)?)?;
     m.add_function(wrap_pyfunction!(fast_mul, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_magnitude, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_slerp, m)?)?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

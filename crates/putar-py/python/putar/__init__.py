@@ -22,8 +22,16 @@ import numpy as np
 
 from . import _putar
 from ._putar import fast_apply as _fast_apply
+from ._putar import fast_as_euler as _fast_as_euler
+from ._putar import fast_as_matrix as _fast_as_matrix
+from ._putar import fast_as_quat as _fast_as_quat
+from ._putar import fast_from_euler as _fast_from_euler
+from ._putar import fast_from_matrix as _fast_from_matrix
 from ._putar import fast_from_quat as _fast_from_quat
+from ._putar import fast_inv as _fast_inv
+from ._putar import fast_magnitude as _fast_magnitude
 from ._putar import fast_mul as _fast_mul
+from ._putar import fast_slerp as _fast_slerp
 
 __all__ = [
     "Rotation",
@@ -195,6 +203,9 @@ class Rotation:
         """Initialize from rotation matrices ``(3, 3)`` or ``(..., 3, 3)``. Matrices that are
         not orthogonal are replaced by the nearest rotation (orthogonal polar factor); a
         non-positive determinant raises ValueError. ``assume_valid=True`` skips the checks."""
+        r = _fast_from_matrix(Rotation, matrix, assume_valid)
+        if r is not None:
+            return r
         m = _f64(matrix)
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(
@@ -234,6 +245,9 @@ class Rotation:
         """Initialize from Euler angles. ``seq``: up to 3 letters, lowercase extrinsic
         ('xyz') or uppercase intrinsic ('XYZ'); ``angles`` shape ``(len(seq),)`` for one
         rotation or ``(..., len(seq))`` (a scalar or ``(N,)`` for a 1-letter sequence)."""
+        r = _fast_from_euler(Rotation, seq, angles, degrees)
+        if r is not None:
+            return r
         a = _f64(angles)
         if type(seq) is not str or seq not in _SEQ3:
             _check_seq(seq, upto=a.ndim < 3)
@@ -423,6 +437,10 @@ class Rotation:
         """Quaternions (x, y, z, w; or w, x, y, z with ``scalar_first``), shape ``(4,)`` or
         ``(..., 4)``. ``canonical=True`` picks w ≥ 0 (first non-zero of x, y, z positive
         when w = 0)."""
+        if self._single:
+            q = _fast_as_quat(self, canonical, scalar_first)
+            if q is not None:
+                return q
         if canonical or scalar_first:
             q = _putar.as_quat(self._quat, bool(canonical), bool(scalar_first))
         else:
@@ -431,6 +449,10 @@ class Rotation:
 
     def as_matrix(self):
         """Rotation matrices, shape ``(3, 3)`` or ``(..., 3, 3)``."""
+        if self._single:
+            m = _fast_as_matrix(self)
+            if m is not None:
+                return m
         return self._out(_putar.as_matrix(self._quat))
 
     def as_rotvec(self, degrees=False):
@@ -445,6 +467,10 @@ class Rotation:
         """Euler angles in the 3-letter sequence ``seq`` (scipy's ranges: first and third in
         [−π, π], middle in [−π/2, π/2] or [0, π]). At gimbal lock the third angle is set to
         zero and a UserWarning is issued unless ``suppress_warnings``."""
+        if self._single:
+            e = _fast_as_euler(self, seq, degrees)
+            if e is not None:
+                return e
         if type(seq) is not str or seq not in _SEQ3:
             _check_seq(seq, exact=True)
         e, lock = _putar.as_euler(self._quat, seq, 180 / math.pi if degrees else 1.0)
@@ -569,10 +595,18 @@ class Rotation:
 
     def inv(self):
         """The inverse rotations."""
+        if self._single:
+            r = _fast_inv(Rotation, self)
+            if r is not None:
+                return r
         return Rotation._raw(_putar.inv(self._quat), self._single)
 
     def magnitude(self):
         """Rotation angles in radians, in [0, π]."""
+        if self._single:
+            m = _fast_magnitude(self)
+            if m is not None:
+                return m
         m = _putar.magnitude(self._quat)
         return m[0] if self._single else m
 
@@ -783,6 +817,9 @@ class Slerp:
 
     def __call__(self, times):
         """Interpolated rotations at ``times`` (scalar → single rotation; 1-d array)."""
+        r = _fast_slerp(Rotation, self._keys, self._times, times)
+        if r is not None:
+            return r
         t = _f64(times)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
