@@ -187,7 +187,8 @@ def main():
     ]:
         got = ratios[name]
         lines.append(f"| {name}: ≥ {want}× scipy | {got:.1f}× | {'yes' if got >= want else 'no'} |")
-    for name in ["from_quat", "apply", "p * q"]:
+    # DESIGN.md's Python target "a single-rotation call under 1 µs", row by row.
+    for name, _, _ in single_cases()[0]:
         t = ratios["single " + name]
         lines.append(f"| single {name} < 1 µs | {fmt_t(t)} | {'yes' if t < 1e-6 else 'no'} |")
     lines.append(
@@ -196,7 +197,9 @@ def main():
         "dominated by libm's atan2/sqrt in both libraries, and from_quat, as_quat, as_matrix "
         "and inv by memory traffic, so those ratios stay small. as_euler, from_euler and the "
         "2-key Slerp run the core's SIMD batch kernels (vector atan2 / sine-cosine) on every "
-        "core.\n"
+        "core. A single-rotation call is one Rust call (the same kernels on one item, no "
+        "intermediate numpy arrays, no threads); most of its time is the Python call and "
+        "creating the result object.\n"
     )
     text = "\n".join(lines) + "\n"
     if out:

@@ -254,6 +254,25 @@ fn scipy_sign(m: &DMat3, q: DQuat) -> DQuat {
     }
 }
 
+/// scipy's sign for a matrix it first orthogonalizes: Shepperd's case on the orthogonal factor
+/// R(q) is the first largest of R00, R11, R22 and the trace, which for a unit q is the first
+/// largest of x², y², z², w² (R00 − R11 = 2x² − 2y², trace − R00 = 2w² − 2x², …), and that
+/// component is made positive.
+fn largest_positive(q: DQuat) -> DQuat {
+    let a = q.to_array();
+    let mut k = 0;
+    for i in 1..4 {
+        if a[i] * a[i] > a[k] * a[k] {
+            k = i;
+        }
+    }
+    if a[k] < 0.0 {
+        -q
+    } else {
+        q
+    }
+}
+
 /// Why `from_matrix` cannot convert a matrix (the Python layer raises scipy's errors).
 enum MatrixFault {
     /// An entry is NaN or infinite.
@@ -289,7 +308,7 @@ fn matrix_quat(mat: &DMat3, assume_valid: bool) -> Result<DQuat, MatrixFault> {
     Ok(if ortho {
         scipy_sign(mat, DQuat::from_mat3(mat).normalize())
     } else {
-        DQuat::from_mat3_nearest(mat).unwrap_or(DQuat::NAN)
+        DQuat::from_mat3_nearest(mat).map_or(DQuat::NAN, largest_positive)
     })
 }
 
@@ -1170,7 +1189,8 @@ fn fast_slerp<'py>(
     t: &Bound<'py, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
     let Some(x) = scalar_of(t) else { return Ok(None) };
-    let (Ok(ka), Ok(ta)) = (keys.downcast::<numpy::PyArray2<f64>>(), times.downcast::<numpy::PyArray1<f64>>())
+    let (Ok(ka), Ok(ta)) =
+        (keys.downcast::<numpy::PyArray2<f64>>(), times.downcast::<numpy::PyArray1<f64>>())
     else {
         return Ok(None);
     };

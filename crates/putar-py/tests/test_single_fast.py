@@ -1,0 +1,169 @@
+"""The single-rotation fast paths (one Rust call per method) give the same bits, types and
+shapes as the general batch path on the equivalent 1-item batch, agree with scipy, and hand
+every input they do not take (bad sequences, gimbal lock, out-of-range times, other dtypes)
+to the general path, which raises or warns as scipy does."""
+
+import itertools
+import warnings
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation as SR
+from scipy.spatial.transform import Slerp as SS
+
+import putar
+from putar import Rotation as PR
+
+RNG = np.random.default_rng(71213)
+SEQS = ["".join(p) for p in itertools.permutations("xyz")] + [
+    a + b + a for a in "xyz" for b in "xyz" if a != b
+]
+ALL_SEQS = SEQS + [s.upper() for s in SEQS]
+
+
+def rand_quats(n):
+    q = RNG.normal(size=(n, 4))
+    return q / np.linalg.norm(q, axis=1, keepdims=True)
+
+
+def batch_of(r):
+    """The same rotation as a 1-item batch (takes the general path)."""
+    return PR(r.as_quat()[None, :], normalize=False)
+
+
+def same_bits(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a.view(np.uint64), b.view(np.uint64))
+
+
+QUATS = rand_quats(200)
+
+
+def test_conversions_match_the_batch_path_bit_for_bit():
+    for q in QUATS:
+        r, rb = PR.from_quat(q), batch_of(PR.from_quat(q))
+        assert r.single and not rb.single
+        assert same_bits(r.as_matrix(), rb.as_matrix()[0])
+        assert same_bits(r.inv().as_quat(), rb.inv().as_quat()[0])
+        assert r.inv().single
+        assert same_bits(r.magnitude(), rb.magnitude()[0])
+        assert type(r.magnitude()) is np.float64
+        for canonical, scalar_first in itertools.product([False, True], repeat=2):
+            got = r.as_quat(canonical=canonical, scalar_first=scalar_first)
+            want = rb.as_quat(canonical=canonical, scalar_first=scalar_first)[0]
+            assert same_bits(got, want)
+        # Truthy non-bool flags behave like True, as in scipy.
+        assert same_bits(r.as_quat(1, scalar_first=np.True_), rb.as_quat(True, scalar_first=True)[0])
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_euler_matches_the_batch_path_and_scipy(seq):
+    angles = RNG.uniform(-3, 3, size=(40, 3))
+    for a in angles:
+        for degrees in (False, True):
+            x = np.degrees(a) if degrees else a
+            r = PR.from_euler(seq, x, degrees=degrees)
+            rb = PR.from_euler(seq, x[None, :], degrees=degrees)
+            assert r.single
+            assert same_bits(r.as_quat(), rb.as_quat()[0])
+            s = SR.from_euler(seq, x, degrees=degrees)
+            assert np.allclose(np.abs(np.dot(r.as_quat(), s.as_quat())), 1.0, atol=1e-14)
+            e = r.as_euler(seq, degrees=degrees)
+            eb = rb.as_euler(seq, degrees=degrees)[0]
+            assert same_bits(e, eb)
+            np.testing.assert_allclose(e, s.as_euler(seq, degrees=degrees), atol=1e-9 if degrees else 1e-11)
+    # A list of ints and a tuple of floats are single rotations too.
+    assert same_bits(PR.from_euler(seq, [1, 2, 3]).as_quat(), PR.from_euler(seq, np.array([[1.0, 2.0, 3.0]])).as_quat()[0])
+    assert same_bits(PR.from_euler(seq, (0.5, -1.0, 2.0), degrees=1).as_quat(),
+                     PR.from_euler(seq, [[0.5, -1.0, 2.0]], degrees=True).as_quat()[0])
+
+
+@pytest.mark.parametrize("seq", ["xyz", "ZXZ", "zyx", "XYX"])
+def test_single_gimbal_lock_still_warns_and_matches_scipy(seq):
+    mid = 0.0 if seq[0].lower() == seq[2].lower() else np.pi / 2
+    r, s = PR.from_euler(seq, [0.3, mid, 0.4]), SR.from_euler(seq, [0.3, mid, 0.4])
+    with pytest.warns(UserWarning, match="Gimbal lock"):
+        e = r.as_euler(seq)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        np.testing.assert_allclose(e, s.as_euler(seq), atol=1e-7)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r.as_euler(seq, suppress_warnings=True)
+
+
+def test_from_matrix_matches_the_batch_path_and_scipy_sign():
+    mats = SR.from_quat(QUATS).as_matrix()
+    # Not orthogonal: the nearest rotation, with scipy's sign (largest component positive).
+    noisy = mats + RNG.normal(scale=1e-3, size=mats.shape)
+    for m in np.concatenate([mats, noisy]):
+        r, rb = PR.from_matrix(m), PR.from_matrix(m[None])
+        assert r.single
+        assert same_bits(r.as_quat(), rb.as_quat()[0])
+        np.testing.assert_allclose(r.as_quat(), SR.from_matrix(m).as_quat(), atol=1e-12)
+        assert same_bits(PR.from_matrix(m, assume_valid=True).as_quat(),
+                         PR.from_matrix(m[None], assume_valid=True).as_quat()[0])
+    # Fortran-ordered and integer matrices take the general path and still give the answer.
+    m = mats[0]
+    assert same_bits(PR.from_matrix(np.asfortranarray(m)).as_quat(), PR.from_matrix(m).as_quat())
+    np.testing.assert_array_equal(PR.from_matrix(np.eye(3, dtype=int)).as_quat(), [0, 0, 0, 1.0])
+    with pytest.raises(ValueError, match="Non-positive determinant"):
+        PR.from_matrix(np.diag([1.0, -1.0, 1.0]))
+    with pytest.raises(np.linalg.LinAlgError):
+        PR.from_matrix(np.full((3, 3), np.inf))
+
+
+@pytest.mark.parametrize("times", [[0.0, 1.0], [2.0, 5.5], [0.0, 0.5, 1.5, 4.0]])
+def test_slerp_scalar_time_matches_the_array_path_and_scipy(times):
+    keys = QUATS[: len(times)]
+    ps, ss = putar.Slerp(times, PR.from_quat(keys)), SS(times, SR.from_quat(keys))
+    ts = np.concatenate([RNG.uniform(times[0], times[-1], 100), times])
+    for t in ts:
+        for tt in (float(t), np.float64(t)):
+            r = ps(tt)
+            assert r.single
+            assert same_bits(r.as_quat(), ps(np.array([t])).as_quat()[0])
+            np.testing.assert_allclose(np.abs(np.dot(r.as_quat(), ss(t).as_quat())), 1.0, atol=1e-13)
+    # Out-of-range and NaN times raise scipy's error.
+    for bad in (times[0] - 1e-9, times[-1] + 1.0, np.nan):
+        with pytest.raises(ValueError, match="Interpolation times must be within the range"):
+            ps(bad)
+
+
+def test_slerp_int_time_is_a_single_rotation():
+    ps = putar.Slerp([0, 2], PR.from_quat(QUATS[:2]))
+    r = ps(1)
+    assert r.single
+    assert same_bits(r.as_quat(), ps(np.array([1.0])).as_quat()[0])
+
+
+def test_single_euler_rejects_what_scipy_rejects():
+    r = PR.from_quat(QUATS[0])
+    for f, g in [
+        (lambda R: R.from_euler("xyw", [1, 2, 3]), None),
+        (lambda R: R.from_euler("xYz", [1.0, 2.0, 3.0]), None),
+        (lambda R: R.from_euler("xxy", np.array([1.0, 2.0, 3.0])), None),
+        (lambda R: R.from_euler("xyz", np.array([1.0, 2.0])), None),
+    ]:
+        for R in (PR, SR):
+            with pytest.raises((ValueError, TypeError)) as ei:
+                f(R)
+            if R is PR:
+                ours = (ei.type, str(ei.value))
+            else:
+                assert (ei.type, str(ei.value)) == ours
+    for seq in ("xy", "abc", "zzx", "xyzx"):
+        with pytest.raises(ValueError) as ours:
+            r.as_euler(seq)
+        with pytest.raises(ValueError) as theirs:
+            SR.from_quat(QUATS[0]).as_euler(seq)
+        assert str(ours.value) == str(theirs.value)
+
+
+def test_non_finite_single_inputs_give_nan_like_the_batch_path():
+    r = PR.from_euler("xyz", [np.nan, 0.0, 1.0])
+    assert same_bits(r.as_quat(), PR.from_euler("xyz", [[np.nan, 0.0, 1.0]]).as_quat()[0])
+    assert np.all(np.isnan(r.as_quat()))
+    q = PR.from_quat([np.inf, 0, 0, 1])
+    assert np.all(np.isnan(q.as_matrix())) and np.isnan(q.magnitude())
+    assert same_bits(q.inv().as_quat(), batch_of(q).inv().as_quat()[0])
