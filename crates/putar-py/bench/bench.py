@@ -121,6 +121,8 @@ def single_cases():
         ("from_matrix", lambda: PR.from_matrix(m), lambda: SR.from_matrix(m)),
         ("from_euler", lambda: PR.from_euler("xyz", v), lambda: SR.from_euler("xyz", v)),
         ("as_euler", lambda: pr.as_euler("xyz"), lambda: sr.as_euler("xyz")),
+        ("from_rotvec", lambda: PR.from_rotvec(v), lambda: SR.from_rotvec(v)),
+        ("as_rotvec", pr.as_rotvec, sr.as_rotvec),
         ("inv", pr.inv, sr.inv),
         ("magnitude", pr.magnitude, sr.magnitude),
         ("Slerp(t)", lambda: ps(0.3), lambda: ss(0.3)),

@@ -1167,6 +1167,49 @@ fn fast_magnitude<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, Py
     Ok(Some(obj))
 }
 
+/// `Rotation.from_rotvec` for one rotation vector (float64 (3,) array or list/tuple of 3
+/// numbers), degrees if `degrees` is truthy; None otherwise.
+#[pyfunction]
+fn fast_from_rotvec<'py>(
+    cls: &Bound<'py, PyAny>,
+    rotvec: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(v), Some(degrees)) = (small_floats::<3>(rotvec), truthy(degrees)) else { return Ok(None) };
+    // The same product as `from_rotvec` (whose scale is 1.0 without degrees).
+    let scale = if degrees { DEG } else { 1.0 };
+    make_single(cls, DQuat::from_rotation_vector(DVec3::from_array(v) * scale)).map(Some)
+}
+
+/// `Rotation.as_rotvec` of a single rotation: a (3,) array; None otherwise.
+#[pyfunction]
+fn fast_as_rotvec<'py>(
+    rot: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(degrees)) = (single_quat(rot), truthy(degrees)) else { return Ok(None) };
+    let scale = if degrees { 180.0 / std::f64::consts::PI } else { 1.0 };
+    array_of(rot.py(), &[3], &(q.to_rotation_vector() * scale).to_array()).map(Some)
+}
+
+/// `Rotation.from_mrp` for one parameter vector (float64 (3,) array or list/tuple of 3
+/// numbers); None otherwise.
+#[pyfunction]
+fn fast_from_mrp<'py>(
+    cls: &Bound<'py, PyAny>,
+    mrp: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(v) = small_floats::<3>(mrp) else { return Ok(None) };
+    make_single(cls, DQuat::from_mrp(DVec3::from_array(v))).map(Some)
+}
+
+/// `Rotation.as_mrp` of a single rotation: a (3,) array; None otherwise.
+#[pyfunction]
+fn fast_as_mrp<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    array_of(rot.py(), &[3], &q.to_mrp().to_array()).map(Some)
+}
+
 /// A Python float (or float subclass such as numpy.float64) or int as f64.
 fn scalar_of(obj: &Bound<'_, PyAny>) -> Option<f64> {
     if let Ok(f) = obj.downcast::<pyo3::types::PyFloat>() {
@@ -1523,6 +1566,10 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fast_inv, m)?)?;
     m.add_function(wrap_pyfunction!(fast_magnitude, m)?)?;
     m.add_function(wrap_pyfunction!(fast_slerp, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_mrp, m)?)?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

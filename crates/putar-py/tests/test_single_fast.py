@@ -167,3 +167,25 @@ def test_non_finite_single_inputs_give_nan_like_the_batch_path():
     q = PR.from_quat([np.inf, 0, 0, 1])
     assert np.all(np.isnan(q.as_matrix())) and np.isnan(q.magnitude())
     assert same_bits(q.inv().as_quat(), batch_of(q).inv().as_quat()[0])
+
+
+def test_rotvec_and_mrp_match_the_batch_path_and_scipy():
+    vecs = np.concatenate([RNG.normal(size=(100, 3)), [[0.0, 0.0, 0.0], [np.pi, 0, 0], [1e-9, 0, 0]]])
+    for v in vecs:
+        for degrees in (False, True):
+            x = np.degrees(v) if degrees else v
+            r, rb = PR.from_rotvec(x, degrees=degrees), PR.from_rotvec(x[None], degrees=degrees)
+            assert r.single
+            assert same_bits(r.as_quat(), rb.as_quat()[0])
+            np.testing.assert_allclose(r.as_quat(), SR.from_rotvec(x, degrees=degrees).as_quat(), atol=1e-15)
+            assert same_bits(r.as_rotvec(degrees=degrees), rb.as_rotvec(degrees=degrees)[0])
+        m, mb = PR.from_mrp(v), PR.from_mrp(v[None])
+        assert same_bits(m.as_quat(), mb.as_quat()[0])
+        np.testing.assert_allclose(m.as_quat(), SR.from_mrp(v).as_quat(), atol=1e-15)
+        assert same_bits(m.as_mrp(), mb.as_mrp()[0])
+        np.testing.assert_allclose(m.as_mrp(), SR.from_mrp(v).as_mrp(), atol=1e-12)
+    # Lists are single inputs; a wrong length still gets scipy's message.
+    assert same_bits(PR.from_rotvec([1, 2, 3]).as_quat(), PR.from_rotvec(np.array([[1.0, 2.0, 3.0]])).as_quat()[0])
+    for R in (PR, SR):
+        with pytest.raises(ValueError, match=r"Expected `rot_vec` to have shape \(3,\) or \(N, 3\), got \(2,\)"):
+            R.from_rotvec([1.0, 2.0])

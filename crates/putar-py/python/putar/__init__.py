@@ -24,10 +24,14 @@ from . import _putar
 from ._putar import fast_apply as _fast_apply
 from ._putar import fast_as_euler as _fast_as_euler
 from ._putar import fast_as_matrix as _fast_as_matrix
+from ._putar import fast_as_mrp as _fast_as_mrp
 from ._putar import fast_as_quat as _fast_as_quat
+from ._putar import fast_as_rotvec as _fast_as_rotvec
 from ._putar import fast_from_euler as _fast_from_euler
 from ._putar import fast_from_matrix as _fast_from_matrix
+from ._putar import fast_from_mrp as _fast_from_mrp
 from ._putar import fast_from_quat as _fast_from_quat
+from ._putar import fast_from_rotvec as _fast_from_rotvec
 from ._putar import fast_inv as _fast_inv
 from ._putar import fast_magnitude as _fast_magnitude
 from ._putar import fast_mul as _fast_mul
@@ -225,6 +229,9 @@ class Rotation:
     @staticmethod
     def from_rotvec(rotvec, degrees=False):
         """Initialize from rotation vectors (axis × angle), ``(3,)`` or ``(..., 3)``."""
+        r = _fast_from_rotvec(Rotation, rotvec, degrees)
+        if r is not None:
+            return r
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
             want = "(3,) or (N, 3)" if v.ndim < 3 else "(..., 3)"
@@ -234,6 +241,9 @@ class Rotation:
     @staticmethod
     def from_mrp(mrp):
         """Initialize from modified Rodrigues parameters ``(3,)`` or ``(..., 3)``."""
+        r = _fast_from_mrp(Rotation, mrp)
+        if r is not None:
+            return r
         v = _f64(mrp)
         if v.ndim == 0 or v.shape[-1] != 3:
             want = "(3,) or (N, 3)" if v.ndim < 3 else "(..., 3)"
@@ -457,10 +467,18 @@ class Rotation:
 
     def as_rotvec(self, degrees=False):
         """Rotation vectors (unit axis × angle, angle in [0, π])."""
+        if self._single:
+            v = _fast_as_rotvec(self, degrees)
+            if v is not None:
+                return v
         return self._out(_putar.as_rotvec(self._quat, 180 / math.pi if degrees else 1.0))
 
     def as_mrp(self):
         """Modified Rodrigues parameters (|p| ≤ 1)."""
+        if self._single:
+            v = _fast_as_mrp(self)
+            if v is not None:
+                return v
         return self._out(_putar.as_mrp(self._quat))
 
     def as_euler(self, seq, degrees=False, *, suppress_warnings=False):
