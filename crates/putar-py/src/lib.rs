@@ -1044,30 +1044,85 @@ fn array_of<'py>(py: Python<'py>, shape: &[usize], v: &[f64]) -> PyResult<Bound<
     Ok(out.into_any())
 }
 
-/// `Rotation.from_matrix` for one float64 (3, 3) C-contiguous matrix; None otherwise and for
-/// the matrices the general path reports (non-finite, det ≤ 0).
+/// One 3×3 matrix, row-major: a float64 (3, 3) C-contiguous array, or a list/tuple of 3 rows
+/// that `small_floats` reads (lists/tuples of numbers or float64 (3,) arrays).
+fn small_matrix(obj: &Bound<'_, PyAny>) -> Option<[f64; 9]> {
+    if let Ok(a) = obj.downcast::<numpy::PyArray2<f64>>() {
+        if a.shape() != [3, 3] || !a.is_c_contiguous() {
+            return None;
+        }
+        // SAFETY: a C-contiguous f64 array of 9 elements, read while holding the GIL (no Rust
+        // code holds a mutable borrow of a Python-visible array then), copied out at once.
+        let s = unsafe { a.as_slice() }.ok()?;
+        return s.try_into().ok();
+    }
+    if obj.is_instance_of::<pyo3::types::PyList>() || obj.is_instance_of::<pyo3::types::PyTuple>() {
+        let seq = obj.downcast::<pyo3::types::PySequence>().ok()?;
+        if seq.len().ok()? != 3 {
+            return None;
+        }
+        let mut m = [0.0; 9];
+        for (r, row) in m.chunks_exact_mut(3).enumerate() {
+            row.copy_from_slice(&small_floats::<3>(&seq.get_item(r).ok()?)?);
+        }
+        return Some(m);
+    }
+    None
+}
+
+/// `Rotation.from_matrix` for one 3×3 matrix (see `small_matrix`); None otherwise and for the
+/// matrices the general path reports (non-finite, det ≤ 0).
 #[pyfunction]
 fn fast_from_matrix<'py>(
     cls: &Bound<'py, PyAny>,
     matrix: &Bound<'py, PyAny>,
     assume_valid: &Bound<'py, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
-    let Ok(a) = matrix.downcast::<numpy::PyArray2<f64>>() else { return Ok(None) };
-    if a.shape() != [3, 3] || !a.is_c_contiguous() {
-        return Ok(None);
-    }
-    let Some(assume_valid) = truthy(assume_valid) else { return Ok(None) };
-    // SAFETY: a C-contiguous f64 array of 9 elements, read while holding the GIL (no Rust
-    // code holds a mutable borrow of a Python-visible array then).
-    let Ok(m) = (unsafe { a.as_slice() }) else { return Ok(None) };
-    match matrix_quat(&mat_at(m, 0), assume_valid) {
+    let (Some(m), Some(assume_valid)) = (small_matrix(matrix), truthy(assume_valid)) else { return Ok(None) };
+    match matrix_quat(&mat_at(&m, 0), assume_valid) {
         Ok(q) => make_single(cls, q).map(Some),
         Err(_) => Ok(None),
     }
 }
 
-/// `Rotation.from_euler` for a 3-letter sequence and 3 angles (float64 (3,) array or a
-/// list/tuple of numbers): the same batch kernel on one item; None otherwise.
+/// A valid 1- or 2-letter sequence ("z", "XY", …) padded to 3 letters the way the Python
+/// layer's `_pad_seq` does (the added axes get angle 0), with its length; None otherwise.
+fn short_seq(seq: &Bound<'_, PyAny>) -> Option<(EulerSeq, usize)> {
+    let s = seq.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()?.as_bytes();
+    let letters: &[u8] = if s.first()?.is_ascii_lowercase() { b"xyz" } else { b"XYZ" };
+    if s.len() > 2 || !s.iter().all(|c| letters.contains(c)) || (s.len() == 2 && s[0] == s[1]) {
+        return None;
+    }
+    let mut p = [s[0], 0, 0];
+    let mut n = s.len();
+    if n == 2 {
+        p[1] = s[1];
+    }
+    for &c in letters {
+        if n == 3 {
+            break;
+        }
+        if c != p[n - 1] {
+            p[n] = c;
+            n += 1;
+        }
+    }
+    Some((std::str::from_utf8(&p).ok()?.parse::<EulerSeq>().ok()?, s.len()))
+}
+
+/// The angles of a single rotation for `from_euler` with a sequence of `n` letters: n numbers
+/// (float64 (n,) array or list/tuple), or one number for a 1-letter sequence; zero-padded.
+fn euler_angles(angles: &Bound<'_, PyAny>, n: usize) -> Option<[f64; 3]> {
+    match n {
+        3 => small_floats::<3>(angles),
+        2 => small_floats::<2>(angles).map(|a| [a[0], a[1], 0.0]),
+        _ => scalar_of(angles).or_else(|| small_floats::<1>(angles).map(|a| a[0])).map(|a| [a, 0.0, 0.0]),
+    }
+}
+
+/// `Rotation.from_euler` for one rotation: a 1- to 3-letter sequence and as many angles
+/// (float64 array or list/tuple of numbers; a number for 1 letter). Runs the same batch kernel
+/// on one item as the general path; None for any other input.
 #[pyfunction]
 fn fast_from_euler<'py>(
     cls: &Bound<'py, PyAny>,
@@ -1075,8 +1130,8 @@ fn fast_from_euler<'py>(
     angles: &Bound<'py, PyAny>,
     degrees: &Bound<'py, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
-    let (Some(s), Some(mut a)) = (seq3(seq), small_floats::<3>(angles)) else { return Ok(None) };
-    let Some(degrees) = truthy(degrees) else { return Ok(None) };
+    let Some((s, n)) = seq3(seq).map(|s| (s, 3)).or_else(|| short_seq(seq)) else { return Ok(None) };
+    let (Some(mut a), Some(degrees)) = (euler_angles(angles, n), truthy(degrees)) else { return Ok(None) };
     if degrees {
         a = [a[0] * DEG, a[1] * DEG, a[2] * DEG];
     }
@@ -1208,6 +1263,99 @@ fn fast_from_mrp<'py>(
 fn fast_as_mrp<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
     let Some(q) = single_quat(rot) else { return Ok(None) };
     array_of(rot.py(), &[3], &q.to_mrp().to_array()).map(Some)
+}
+
+/// A numpy bool scalar (`numpy.True_` / `numpy.False_`, what indexing a bool array gives).
+fn np_bool(py: Python<'_>, b: bool) -> PyResult<Bound<'_, PyAny>> {
+    let mut x = u8::from(b);
+    let descr = numpy::dtype::<bool>(py);
+    // SAFETY: PyArray_Scalar copies one byte (0 or 1, a valid numpy bool) from `x` into a
+    // numpy bool scalar (descr borrowed, no base); it returns a new reference or NULL with an
+    // exception set, which from_owned_ptr_or_err turns into a PyErr.
+    unsafe {
+        let p = numpy::PY_ARRAY_API.PyArray_Scalar(
+            py,
+            (&mut x as *mut u8).cast(),
+            descr.as_dtype_ptr(),
+            std::ptr::null_mut(),
+        );
+        Bound::from_owned_ptr_or_err(py, p)
+    }
+}
+
+/// `Rotation.approx_equal` of two single rotations with a scalar `atol` (radians): the angle of
+/// other · self⁻¹ below atol, as a numpy bool; None otherwise.
+#[pyfunction]
+fn fast_approx_equal<'py>(
+    p: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+    atol: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(a), Some(b), Some(tol)) = (single_quat(p), single_quat(q), scalar_of(atol)) else {
+        return Ok(None);
+    };
+    np_bool(p.py(), (b * a.conjugate()).angle() < tol).map(Some)
+}
+
+/// `Rotation.__pow__` of a single rotation with a float or int exponent (as the general path:
+/// 0 → identity, −1 → inverse, 1 → copy, else the rotation vector scaled); None otherwise.
+#[pyfunction]
+fn fast_pow<'py>(
+    cls: &Bound<'py, PyAny>,
+    rot: &Bound<'py, PyAny>,
+    n: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(n)) = (single_quat(rot), scalar_of(n)) else { return Ok(None) };
+    let r = if n == 0.0 {
+        DQuat::IDENTITY
+    } else if n == -1.0 {
+        q.conjugate()
+    } else if n == 1.0 {
+        q
+    } else {
+        DQuat::from_rotation_vector(q.to_rotation_vector() * n)
+    };
+    make_single(cls, r).map(Some)
+}
+
+/// `Rotation.identity()`: one identity rotation.
+#[pyfunction]
+fn fast_identity<'py>(cls: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    make_single(cls, DQuat::IDENTITY)
+}
+
+/// `Rotation.__init__` for one quaternion (float64 (4,) array or 4 numbers): sets `_quat`
+/// and `_single` on `obj` and returns True; False (nothing set) for other inputs, zero or
+/// NaN norms, or `normalize=False, copy=False` (which keeps the caller's array).
+#[pyfunction]
+fn fast_init(
+    obj: &Bound<'_, PyAny>,
+    quat: &Bound<'_, PyAny>,
+    normalize: &Bound<'_, PyAny>,
+    copy: &Bound<'_, PyAny>,
+    scalar_first: &Bound<'_, PyAny>,
+) -> PyResult<bool> {
+    let Some(v) = small_floats::<4>(quat) else { return Ok(false) };
+    let (Some(normalize), Some(copy), Some(scalar_first)) =
+        (truthy(normalize), truthy(copy), truthy(scalar_first))
+    else {
+        return Ok(false);
+    };
+    if !normalize && !copy {
+        return Ok(false);
+    }
+    let mut q = if scalar_first { DQuat::from_xyzw(v[1], v[2], v[3], v[0]) } else { DQuat::from_array(v) };
+    if normalize {
+        let n = q.length();
+        if !(n > 0.0 && n.is_finite()) {
+            return Ok(false);
+        }
+        q /= n;
+    }
+    let py = obj.py();
+    obj.setattr(pyo3::intern!(py, "_quat"), array_of(py, &[1, 4], &q.to_array())?)?;
+    obj.setattr(pyo3::intern!(py, "_single"), true)?;
+    Ok(true)
 }
 
 /// A Python float (or float subclass such as numpy.float64) or int as f64.
@@ -1570,6 +1718,10 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fast_as_rotvec, m)?)?;
     m.add_function(wrap_pyfunction!(fast_from_mrp, m)?)?;
     m.add_function(wrap_pyfunction!(fast_as_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_approx_equal, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_pow, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_identity, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_init, m)?)?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

@@ -36,6 +36,11 @@ def same_bits(a, b):
     return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a.view(np.uint64), b.view(np.uint64))
 
 
+def same_rotation(qa, qb, atol=1e-12):
+    """q and -q are the same rotation."""
+    return min(np.abs(qa - qb).max(), np.abs(qa + qb).max()) <= atol
+
+
 QUATS = rand_quats(200)
 
 
@@ -189,3 +194,68 @@ def test_rotvec_and_mrp_match_the_batch_path_and_scipy():
     for R in (PR, SR):
         with pytest.raises(ValueError, match=r"Expected `rot_vec` to have shape \(3,\) or \(N, 3\), got \(2,\)"):
             R.from_rotvec([1.0, 2.0])
+
+
+@pytest.mark.parametrize("seq", ["x", "y", "Z", "xy", "zx", "YZ", "XZ", "yx"])
+def test_short_sequences_match_the_batch_path_and_scipy(seq):
+    n = len(seq)
+    for a in RNG.uniform(-3, 3, size=(30, n)):
+        inputs = [a, list(a)] + ([float(a[0]), np.float64(a[0])] if n == 1 else [])
+        want = PR.from_euler(seq, a[None, :]).as_quat()[0]
+        for x in inputs:
+            r = PR.from_euler(seq, x)
+            assert r.single
+            assert same_bits(r.as_quat(), want)
+            np.testing.assert_allclose(np.abs(np.dot(r.as_quat(), SR.from_euler(seq, x).as_quat())), 1.0, atol=1e-14)
+        assert same_bits(PR.from_euler(seq, np.degrees(a), degrees=True).as_quat(),
+                         PR.from_euler(seq, np.degrees(a)[None, :], degrees=True).as_quat()[0])
+    # Wrong angle counts and repeated axes still get scipy's messages.
+    for bad_seq, bad_angles in [(seq, [0.1] * (n + 1)), (seq[0] + seq[0], [0.1, 0.2])]:
+        with pytest.raises(ValueError) as ours:
+            PR.from_euler(bad_seq, bad_angles)
+        with pytest.raises(ValueError) as theirs:
+            SR.from_euler(bad_seq, bad_angles)
+        assert str(ours.value) == str(theirs.value)
+
+
+def test_approx_equal_pow_identity_match_the_batch_path_and_scipy():
+    for qa, qb in zip(QUATS[:50], QUATS[50:100]):
+        a, b = PR.from_quat(qa), PR.from_quat(qb)
+        near = PR.from_rotvec(RNG.normal(size=3) * 1e-9) * a
+        sa, sb, snear = SR.from_quat(qa), SR.from_quat(qb), SR.from_quat(near.as_quat())
+        for x, sx in ((b, sb), (near, snear), (a, sa)):
+            for atol, degrees in ((None, False), (1e-6, False), (1e-4, True)):
+                got = a.approx_equal(x, atol=atol, degrees=degrees)
+                assert type(got) is np.bool_
+                assert got == batch_of(a).approx_equal(batch_of(x), atol=atol, degrees=degrees)[0]
+                assert got == sa.approx_equal(sx, atol=atol, degrees=degrees)
+        for n in (0, 1, -1, 2, 0.5, -2.5, 3):
+            p = a ** n
+            assert p.single
+            assert same_bits(p.as_quat(), (batch_of(a) ** n).as_quat()[0])
+            assert same_rotation(p.as_quat(), (sa ** n).as_quat())
+    i = PR.identity()
+    assert i.single and same_bits(i.as_quat(), np.array([0.0, 0.0, 0.0, 1.0]))
+    assert not PR.identity(1).single
+
+
+def test_constructor_and_nested_list_matrices():
+    for q in QUATS[:50]:
+        raw = q * 3.0
+        for normalize, copy, scalar_first in itertools.product([True, False], repeat=3):
+            r = PR(raw, normalize=normalize, copy=copy, scalar_first=scalar_first)
+            rb = PR(raw[None, :], normalize=normalize, copy=copy, scalar_first=scalar_first)
+            assert r.single and same_bits(r.as_quat(), rb.as_quat()[0])
+        m = SR.from_quat(q).as_matrix()
+        for form in (m.tolist(), tuple(map(tuple, m.tolist())), list(m)):
+            assert same_bits(PR.from_matrix(form).as_quat(), PR.from_matrix(m).as_quat())
+    # normalize=False, copy=False keeps the caller's array, as the general path always did.
+    raw = np.array([0.0, 0.0, 0.6, 0.8])
+    r = PR(raw, normalize=False, copy=False)
+    raw[2], raw[3] = 0.8, 0.6
+    assert same_bits(r.as_quat(), np.array([0.0, 0.0, 0.8, 0.6]))
+    for R in (PR, SR):
+        with pytest.raises(ValueError, match="Found zero norm quaternions in `quat`."):
+            R([0.0, 0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="Non-positive determinant"):
+        PR.from_matrix([[1, 0, 0], [0, 1, 0], [0, 0, -1]])

@@ -22,6 +22,7 @@ import numpy as np
 
 from . import _putar
 from ._putar import fast_apply as _fast_apply
+from ._putar import fast_approx_equal as _fast_approx_equal
 from ._putar import fast_as_euler as _fast_as_euler
 from ._putar import fast_as_matrix as _fast_as_matrix
 from ._putar import fast_as_mrp as _fast_as_mrp
@@ -32,9 +33,12 @@ from ._putar import fast_from_matrix as _fast_from_matrix
 from ._putar import fast_from_mrp as _fast_from_mrp
 from ._putar import fast_from_quat as _fast_from_quat
 from ._putar import fast_from_rotvec as _fast_from_rotvec
+from ._putar import fast_identity as _fast_identity
+from ._putar import fast_init as _fast_init
 from ._putar import fast_inv as _fast_inv
 from ._putar import fast_magnitude as _fast_magnitude
 from ._putar import fast_mul as _fast_mul
+from ._putar import fast_pow as _fast_pow
 from ._putar import fast_slerp as _fast_slerp
 
 __all__ = [
@@ -165,6 +169,8 @@ class Rotation:
     __slots__ = ("_quat", "_single", "__weakref__")
 
     def __init__(self, quat, normalize=True, copy=True, scalar_first=False):
+        if _fast_init(self, quat, normalize, copy, scalar_first):
+            return
         q = _f64(quat)
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
@@ -321,6 +327,8 @@ class Rotation:
     @staticmethod
     def identity(num=None, *, shape=None):
         """The identity rotation: single (``num=None``), ``num`` of them, or ``shape``."""
+        if num is None and shape is None:
+            return _fast_identity(Rotation)
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
         if num is not None:
@@ -593,6 +601,10 @@ class Rotation:
         """Rotation about the same axis by ``n`` times the angle (angle taken in [0, π])."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
+        if self._single:
+            r = _fast_pow(Rotation, self, n)
+            if r is not None:
+                return r
         if isinstance(n, np.ndarray) or (hasattr(n, "shape") and hasattr(n, "dtype")):
             n = np.asarray(n)
             if n.shape == (1,):
@@ -639,6 +651,10 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
+        if self._single:
+            r = _fast_approx_equal(self, other, atol)
+            if r is not None:
+                return r
         s1, s2 = self._quat.shape, other._quat.shape
         if not _broadcastable(s1, s2):
             if len(s1) < 3 and len(s2) < 3:
