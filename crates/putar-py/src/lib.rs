@@ -285,6 +285,7 @@ enum MatrixFault {
 /// the same bits. Orthogonal matrices (scipy's tolerance: M Mᵀ ≈ I with rtol 1e-5, atol
 /// 1e-12) use the exact Shepperd conversion, others the nearest rotation (orthogonal polar
 /// factor); `assume_valid` skips the checks.
+#[inline(always)]
 fn matrix_quat(mat: &DMat3, assume_valid: bool) -> Result<DQuat, MatrixFault> {
     if assume_valid {
         return Ok(scipy_sign(mat, DQuat::from_mat3(mat).normalize()));
@@ -609,28 +610,37 @@ fn key_delta(k: &[f64], i: usize) -> (DVec3, f64) {
 
 /// Index of the segment holding time `x`: the last i with times[i] <= x, clamped to a valid
 /// segment (at least 2 key times).
+#[inline(always)]
 fn segment_of(tk: &[f64], x: f64) -> usize {
     tk.partition_point(|&v| v < x).saturating_sub(1).min(tk.len() - 2)
 }
 
 /// Slerp inside segment `seg` (with its `key_delta`) at time `x`, for 3 or more keys.
+#[inline(always)]
 fn slerp_in_segment(k: &[f64], tk: &[f64], seg: usize, delta: (DVec3, f64), x: f64) -> DQuat {
     let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
     let (axis, angle) = delta;
     (quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha)).normalize()
 }
 
-/// Slerp through key rotations at strictly increasing `times`, evaluated at `t` (all inside
-/// [times[0], times[-1]]; checked by the caller). Segment i uses keys i, i+1 with the relative
-/// rotation's rotation vector scaled by the fraction, as scipy does.
+/// Slerp through key rotations at strictly increasing `times`, evaluated at `t`; None when a
+/// time is outside [times[0], times[-1]] or NaN (the caller raises scipy's error). Segment i
+/// uses keys i, i+1 with the relative rotation's rotation vector scaled by the fraction, as
+/// scipy does.
 #[pyfunction]
-fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
+fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> PyResult<Option<Out<'py>>> {
     let k = data(&keys, 4, "keys")?;
     let tk = data(&times, 1, "times")?;
     let tt = data(&t, 1, "t")?;
     let nk = k.len() / 4;
     if tk.len() != nk || nk < 2 {
         return Err(PyValueError::new_err("slerp: need at least 2 keys, one time per key"));
+    }
+    // The range check in one pass here instead of two numpy reductions in Python;
+    // `x >= lo && x <= hi` is false for NaN, which scipy reports as out of range too.
+    let (lo, hi) = (tk[0], tk[nk - 1]);
+    if !tt.iter().all(|&x| x >= lo && x <= hi) {
+        return Ok(None);
     }
     // Per segment: the relative rotation as (unit axis, angle in [0, π]); then each sample is
     // one sin/cos (from_axis_angle) and one product.
@@ -661,7 +671,7 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
             })
         });
         drop(w);
-        return Ok(out);
+        return Ok(Some(out));
     }
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
@@ -670,7 +680,7 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
         })
     });
     drop(w);
-    Ok(out)
+    Ok(Some(out))
 }
 
 /// Markley means of groups: quats (g, m, 4) and weights (g, m) → (g, 4).
@@ -1086,8 +1096,8 @@ fn fast_from_matrix<'py>(
 }
 
 /// A valid 1- or 2-letter sequence ("z", "XY", …) padded to 3 letters the way the Python
-/// layer's `_pad_seq` does (the added axes get angle 0), with its length; None otherwise.
-fn short_seq(seq: &Bound<'_, PyAny>) -> Option<(EulerSeq, usize)> {
+/// layer's `_pad_seq` does (the added axes get angle 0); None otherwise.
+fn short_seq(seq: &Bound<'_, PyAny>) -> Option<EulerSeq> {
     let s = seq.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()?.as_bytes();
     let letters: &[u8] = if s.first()?.is_ascii_lowercase() { b"xyz" } else { b"XYZ" };
     if s.len() > 2 || !s.iter().all(|c| letters.contains(c)) || (s.len() == 2 && s[0] == s[1]) {
@@ -1107,7 +1117,7 @@ fn short_seq(seq: &Bound<'_, PyAny>) -> Option<(EulerSeq, usize)> {
             n += 1;
         }
     }
-    Some((std::str::from_utf8(&p).ok()?.parse::<EulerSeq>().ok()?, s.len()))
+    std::str::from_utf8(&p).ok()?.parse::<EulerSeq>().ok()
 }
 
 /// The angles of a single rotation for `from_euler` with a sequence of `n` letters: n numbers
@@ -1116,7 +1126,8 @@ fn euler_angles(angles: &Bound<'_, PyAny>, n: usize) -> Option<[f64; 3]> {
     match n {
         3 => small_floats::<3>(angles),
         2 => small_floats::<2>(angles).map(|a| [a[0], a[1], 0.0]),
-        _ => scalar_of(angles).or_else(|| small_floats::<1>(angles).map(|a| a[0])).map(|a| [a, 0.0, 0.0]),
+        1 => scalar_of(angles).or_else(|| small_floats::<1>(angles).map(|a| a[0])).map(|a| [a, 0.0, 0.0]),
+        _ => None,
     }
 }
 
@@ -1130,8 +1141,13 @@ fn fast_from_euler<'py>(
     angles: &Bound<'py, PyAny>,
     degrees: &Bound<'py, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
-    let Some((s, n)) = seq3(seq).map(|s| (s, 3)).or_else(|| short_seq(seq)) else { return Ok(None) };
-    let (Some(mut a), Some(degrees)) = (euler_angles(angles, n), truthy(degrees)) else { return Ok(None) };
+    // The angles first: rejecting an array of many rotations is then one type check.
+    let Some(n) = seq.downcast::<pyo3::types::PyString>().ok().and_then(|s| s.len().ok()) else {
+        return Ok(None);
+    };
+    let Some(mut a) = euler_angles(angles, n) else { return Ok(None) };
+    let seq = if n == 3 { seq3(seq) } else { short_seq(seq) };
+    let (Some(s), Some(degrees)) = (seq, truthy(degrees)) else { return Ok(None) };
     if degrees {
         a = [a[0] * DEG, a[1] * DEG, a[2] * DEG];
     }

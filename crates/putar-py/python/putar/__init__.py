@@ -858,19 +858,14 @@ class Slerp:
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
-        t0, t1 = self.times[0], self.times[-1]
         if single:
-            # One time: a float comparison instead of two array reductions.
-            x = float(t)
-            bad = not (x >= t0) or not (x <= t1)
             t = t.reshape(1)
-        else:
-            bad = t.size and (not (t.min() >= t0) or not (t.max() <= t1))
-        if bad:
+        q = _putar.slerp(self._keys, self._times, _c(t))
+        if q is None:  # a time outside the key range, or NaN
+            t0, t1 = self.times[0], self.times[-1]
             raise ValueError(
                 f"Interpolation times must be within the range [{t0}, {t1}], both inclusive."
             )
-        q = _putar.slerp(self._keys, self._times, _c(t))
         if single:
             return Rotation._raw(q[0], True)
         return Rotation._raw(q, False)
