@@ -259,3 +259,42 @@ def test_constructor_and_nested_list_matrices():
             R([0.0, 0.0, 0.0, 0.0])
     with pytest.raises(ValueError, match="Non-positive determinant"):
         PR.from_matrix([[1, 0, 0], [0, 1, 0], [0, 0, -1]])
+
+
+def _rss_bytes():
+    import os
+
+    with open(f"/proc/{os.getpid()}/statm") as fh:
+        return int(fh.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def test_fast_paths_do_not_leak():
+    q = np.array([0.1, 0.2, 0.3, 0.9])
+    v = np.array([1.0, 2.0, 3.0])
+    m = SR.from_quat(q).as_matrix()
+    r = PR.from_quat(q)
+    s = putar.Slerp([0, 1], PR.from_quat([q, [0, 0, 0, 1]]))
+
+    def loop(k):
+        for _ in range(k):
+            PR.from_matrix(m)
+            PR.from_euler("xyz", v)
+            PR.from_euler("z", 0.3)
+            PR.from_rotvec(v)
+            PR(q)
+            r.as_euler("xyz")
+            r.as_quat(canonical=True)
+            r.as_matrix()
+            r.as_rotvec()
+            r.inv()
+            r.magnitude()
+            r.approx_equal(r)
+            r ** 0.5
+            s(0.25)
+            PR.identity()
+
+    loop(5_000)  # warm up allocator and caches
+    before = _rss_bytes()
+    loop(70_000)  # 15 calls each: about 1,000,000 calls
+    growth = _rss_bytes() - before
+    assert growth < 16 * 1024 * 1024, f"RSS grew by {growth / 1e6:.1f} MB over 1e6 calls"
