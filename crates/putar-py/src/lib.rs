@@ -841,6 +841,24 @@ impl SplineCore {
         Ok(Self { inner })
     }
 
+    /// At one scalar time `t` (float or int): a single rotation (order 0, built by `cls`), or
+    /// the angular rate (1) / acceleration (2) as a (3,) array; None for other inputs.
+    fn single<'py>(
+        &self,
+        cls: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+        order: &Bound<'py, PyAny>,
+    ) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let (Some(x), Ok(order)) = (scalar_of(t), order.extract::<u8>()) else { return Ok(None) };
+        let s = &self.inner;
+        match order {
+            0 => make_single(cls, s.rotation(x)).map(Some),
+            1 => array_of(cls.py(), &[3], &s.angular_rate(x).to_array()).map(Some),
+            2 => array_of(cls.py(), &[3], &s.angular_acceleration(x).to_array()).map(Some),
+            _ => Ok(None),
+        }
+    }
+
     /// Rotations (order 0: (n, 4)), angular rates (1) or accelerations (2: (n, 3)) at `t`.
     fn eval<'py>(&self, py: Python<'py>, t: Arr<'py>, order: u8) -> PyResult<Out<'py>> {
         let tt = data(&t, 1, "t")?;
@@ -1374,6 +1392,122 @@ fn fast_init(
     Ok(true)
 }
 
+/// `order` of the Davenport functions: "e"/"extrinsic" → true, "i"/"intrinsic" → false.
+fn davenport_order(order: &Bound<'_, PyAny>) -> Option<bool> {
+    match order.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()? {
+        "e" | "extrinsic" => Some(true),
+        "i" | "intrinsic" => Some(false),
+        _ => None,
+    }
+}
+
+/// 1 to 3 axes for a single Davenport rotation: a float64 (n, 3) C-contiguous array, one (3,)
+/// axis, or a list/tuple of n axes that `small_floats` reads; with n.
+fn davenport_axes(obj: &Bound<'_, PyAny>) -> Option<([DVec3; 3], usize)> {
+    let mut ax = [DVec3::ZERO; 3];
+    if let Some(v) = small_floats::<3>(obj) {
+        // One axis given as a vector, unless it is a list of three 3-vectors (handled below).
+        ax[0] = DVec3::from_array(v);
+        return Some((ax, 1));
+    }
+    if let Ok(a) = obj.downcast::<numpy::PyArray2<f64>>() {
+        let n = a.shape()[0];
+        if a.shape()[1] != 3 || !(1..=3).contains(&n) || !a.is_c_contiguous() {
+            return None;
+        }
+        // SAFETY: a C-contiguous f64 array of 3n elements, read while holding the GIL (no Rust
+        // code holds a mutable borrow of a Python-visible array then), copied out at once.
+        let s = unsafe { a.as_slice() }.ok()?;
+        for (k, a) in ax.iter_mut().enumerate().take(n) {
+            *a = vec_at(s, k);
+        }
+        return Some((ax, n));
+    }
+    if obj.is_instance_of::<pyo3::types::PyList>() || obj.is_instance_of::<pyo3::types::PyTuple>() {
+        let seq = obj.downcast::<pyo3::types::PySequence>().ok()?;
+        let n = seq.len().ok()?;
+        if !(1..=3).contains(&n) {
+            return None;
+        }
+        for (k, a) in ax.iter_mut().enumerate().take(n) {
+            *a = DVec3::from_array(small_floats::<3>(&seq.get_item(k).ok()?)?);
+        }
+        return Some((ax, n));
+    }
+    None
+}
+
+/// Axes divided by their norms and checked for orthogonality of consecutive axes the way the
+/// Python layer does it with numpy (norm √((x² + y²) + z²), dot (a₀b₀ + a₁b₁) + a₂b₂), so a
+/// fast-path result is bit-identical; None when a norm is zero or non-finite or a check fails
+/// (`symmetric`: |dot| > 1e-7 fails, as in from_davenport; otherwise dot ≥ 1e-7, as in
+/// as_davenport), which leaves the input to the general path and its errors.
+fn unit_orthogonal_axes(ax: &mut [DVec3], symmetric: bool) -> Option<()> {
+    for a in ax.iter_mut() {
+        let n = (a.x * a.x + a.y * a.y + a.z * a.z).sqrt();
+        if !(n > 0.0 && n.is_finite()) {
+            return None;
+        }
+        *a = DVec3::new(a.x / n, a.y / n, a.z / n);
+    }
+    for w in ax.windows(2) {
+        let d = w[0].x * w[1].x + w[0].y * w[1].y + w[0].z * w[1].z;
+        let bad = if symmetric { d.abs() > 1e-7 } else { d >= 1e-7 };
+        if bad || d.is_nan() {
+            return None;
+        }
+    }
+    Some(())
+}
+
+/// `Rotation.from_davenport` for one rotation: 1 to 3 axes and as many angles (a number for one
+/// axis); None for any other input and for inputs the general path rejects.
+#[pyfunction]
+fn fast_from_davenport<'py>(
+    cls: &Bound<'py, PyAny>,
+    axes: &Bound<'py, PyAny>,
+    order: &Bound<'py, PyAny>,
+    angles: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(extrinsic), Some((mut ax, n))) = (davenport_order(order), davenport_axes(axes)) else {
+        return Ok(None);
+    };
+    let (Some(mut an), Some(degrees)) = (euler_angles(angles, n), truthy(degrees)) else { return Ok(None) };
+    if unit_orthogonal_axes(&mut ax[..n], true).is_none() {
+        return Ok(None);
+    }
+    if degrees {
+        an = an.map(|x| x * DEG);
+    }
+    make_single(cls, DQuat::from_davenport(&ax[..n], &an[..n], extrinsic)).map(Some)
+}
+
+/// `Rotation.as_davenport` of a single rotation about 3 axes; None otherwise, for inputs the
+/// general path rejects, and at gimbal lock (the general path warns).
+#[pyfunction]
+fn fast_as_davenport<'py>(
+    rot: &Bound<'py, PyAny>,
+    axes: &Bound<'py, PyAny>,
+    order: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(extrinsic), Some((mut ax, 3)), Some(degrees)) =
+        (single_quat(rot), davenport_order(order), davenport_axes(axes), truthy(degrees))
+    else {
+        return Ok(None);
+    };
+    if unit_orthogonal_axes(&mut ax, false).is_none() {
+        return Ok(None);
+    }
+    let (a, lock) = q.to_davenport(ax, extrinsic);
+    if lock {
+        return Ok(None);
+    }
+    let scale = if degrees { 180.0 / std::f64::consts::PI } else { 1.0 };
+    array_of(rot.py(), &[3], &a.map(|x| x * scale)).map(Some)
+}
+
 /// A Python float (or float subclass such as numpy.float64) or int as f64.
 fn scalar_of(obj: &Bound<'_, PyAny>) -> Option<f64> {
     if let Ok(f) = obj.downcast::<pyo3::types::PyFloat>() {
@@ -1738,6 +1872,8 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fast_pow, m)?)?;
     m.add_function(wrap_pyfunction!(fast_identity, m)?)?;
     m.add_function(wrap_pyfunction!(fast_init, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

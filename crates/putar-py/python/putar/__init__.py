@@ -23,10 +23,12 @@ import numpy as np
 from . import _putar
 from ._putar import fast_apply as _fast_apply
 from ._putar import fast_approx_equal as _fast_approx_equal
+from ._putar import fast_as_davenport as _fast_as_davenport
 from ._putar import fast_as_euler as _fast_as_euler
 from ._putar import fast_as_matrix as _fast_as_matrix
 from ._putar import fast_as_mrp as _fast_as_mrp
 from ._putar import fast_as_quat as _fast_as_quat
+from ._putar import fast_from_davenport as _fast_from_davenport
 from ._putar import fast_as_rotvec as _fast_as_rotvec
 from ._putar import fast_from_euler as _fast_from_euler
 from ._putar import fast_from_matrix as _fast_from_matrix
@@ -288,6 +290,9 @@ class Rotation:
         """Initialize from Davenport angles about 1 to 3 axes ``(n, 3)`` or ``(..., n, 3)``
         (consecutive axes must be orthogonal); ``order`` is 'e'/'extrinsic' or
         'i'/'intrinsic'; ``angles`` shape ``(n,)`` or ``(..., n)`` (broadcast with the axes)."""
+        r = _fast_from_davenport(Rotation, axes, order, angles, degrees)
+        if r is not None:
+            return r
         extrinsic = _check_order(order)
         ax = _f64(axes)
         if ax.ndim == 0 or ax.shape[-1] != 3:
@@ -508,6 +513,10 @@ class Rotation:
         """Davenport angles about ``axes`` ``(3, 3)`` or ``(..., 3, 3)`` (axis 1 ⊥ axis 2 ⊥
         axis 3; broadcast with the rotations), in the order of the axes. At gimbal lock the
         third angle is set to zero and a UserWarning is issued unless ``suppress_warnings``."""
+        if self._single:
+            e = _fast_as_davenport(self, axes, order, degrees)
+            if e is not None:
+                return e
         extrinsic = _check_order(order)
         ax = _f64(axes)
         if ax.ndim < 2 or ax.shape[-2] != 3:
@@ -904,6 +913,9 @@ class RotationSpline:
         ``times`` (scalar or 1-d; outside the key range the end segments extrapolate)."""
         if order not in [0, 1, 2]:
             raise ValueError("`order` must be 0, 1 or 2.")
+        r = self._core.single(Rotation, times, order)
+        if r is not None:
+            return r
         t = np.asarray(times, dtype=float)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
