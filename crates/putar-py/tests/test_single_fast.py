@@ -9,6 +9,7 @@ import warnings
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation as SR
+from scipy.spatial.transform import RotationSpline as SRS
 from scipy.spatial.transform import Slerp as SS
 
 import putar
@@ -298,3 +299,67 @@ def test_fast_paths_do_not_leak():
     loop(70_000)  # 15 calls each: about 1,000,000 calls
     growth = _rss_bytes() - before
     assert growth < 16 * 1024 * 1024, f"RSS grew by {growth / 1e6:.1f} MB over 1e6 calls"
+
+
+def _orthogonal_axes(rng):
+    a = rng.normal(size=3)
+    b = np.cross(a, rng.normal(size=3))
+    return a * 2.0, b * 0.5, np.cross(b, a) * 3.0  # not unit: the paths normalize
+
+
+@pytest.mark.parametrize("order", ["e", "extrinsic", "i", "intrinsic"])
+def test_davenport_matches_the_batch_path_and_scipy(order):
+    rng = np.random.default_rng(5)
+    for _ in range(40):
+        a0, a1, a2 = _orthogonal_axes(rng)
+        for axes in ([a0], [a0, a1], [a0, a1, a2]):
+            n = len(axes)
+            ang = rng.uniform(-3, 3, size=n)
+            for degrees in (False, True):
+                x = np.degrees(ang) if degrees else ang
+                forms = [np.array(axes), [list(v) for v in axes]] + ([axes[0]] if n == 1 else [])
+                want = PR.from_davenport(np.array(axes)[None], order, x[None], degrees=degrees).as_quat()[0]
+                for f in forms:
+                    r = PR.from_davenport(f, order, x, degrees=degrees)
+                    assert r.single
+                    assert same_bits(r.as_quat(), want)
+                    assert same_rotation(r.as_quat(), SR.from_davenport(np.array(axes), order, x, degrees=degrees).as_quat())
+        ax3 = np.array([a0, a1, a2])
+        r = PR.from_quat(rand_quats(1)[0])
+        for degrees in (False, True):
+            e = r.as_davenport(ax3, order, degrees=degrees)
+            eb = batch_of(r).as_davenport(ax3, order, degrees=degrees)[0]
+            assert same_bits(e, eb)
+            np.testing.assert_allclose(e, SR.from_quat(r.as_quat()).as_davenport(ax3, order, degrees=degrees), atol=1e-9)
+    # Non-orthogonal axes and bad orders still get scipy's errors.
+    for R in (PR, SR):
+        with pytest.raises(ValueError, match="Consecutive axes must be orthogonal."):
+            R.from_davenport([[0, 0, 1.0], [0, 1.0, 1.0]], "e", [0.1, 0.2])
+        with pytest.raises(ValueError, match="Consecutive axes must be orthogonal."):
+            R.from_quat([0, 0, 0, 1.0]).as_davenport([[1.0, 0, 0], [1.0, 1.0, 0], [0, 0, 1.0]], "e")
+        with pytest.raises(ValueError, match="order should be"):
+            R.from_davenport(np.eye(3), "xyz", [0.1, 0.2, 0.3])
+
+
+def test_davenport_gimbal_lock_still_warns():
+    ax = np.eye(3)
+    r = PR.from_davenport(ax, "e", [0.3, np.pi / 2, 0.2])
+    with pytest.warns(UserWarning, match="Gimbal lock"):
+        r.as_davenport(ax, "e")
+
+
+def test_spline_scalar_time_matches_the_array_path_and_scipy():
+    keys = PR.from_quat(QUATS[:5])
+    times = [0.0, 1.0, 2.5, 3.0, 4.5]
+    ps = putar.RotationSpline(times, keys)
+    ss = SRS(times, SR.from_quat(QUATS[:5]))
+    for t in list(RNG.uniform(-1, 5.5, 40)) + times + [1, 3]:
+        for order in (0, 1, 2):
+            got = ps(t, order)
+            want = ps(np.array([float(t)]), order)
+            if order == 0:
+                assert got.single and same_bits(got.as_quat(), want.as_quat()[0])
+                assert same_rotation(got.as_quat(), ss(t).as_quat(), atol=1e-10)
+            else:
+                assert same_bits(got, want[0])
+                np.testing.assert_allclose(got, ss(t, order), atol=1e-9)
