@@ -275,6 +275,8 @@ def test_fast_paths_do_not_leak():
     m = SR.from_quat(q).as_matrix()
     r = PR.from_quat(q)
     s = putar.Slerp([0, 1], PR.from_quat([q, [0, 0, 0, 1]]))
+    sp = putar.RotationSpline([0, 1, 2], PR.from_quat(QUATS[:3]))
+    ax = np.eye(3)
 
     def loop(k):
         for _ in range(k):
@@ -293,10 +295,13 @@ def test_fast_paths_do_not_leak():
             r ** 0.5
             s(0.25)
             PR.identity()
+            PR.from_davenport(ax, "e", v)
+            r.as_davenport(ax, "e")
+            sp(0.5)
 
     loop(5_000)  # warm up allocator and caches
     before = _rss_bytes()
-    loop(70_000)  # 15 calls each: about 1,000,000 calls
+    loop(55_000)  # 18 calls each: about 1,000,000 calls
     growth = _rss_bytes() - before
     assert growth < 16 * 1024 * 1024, f"RSS grew by {growth / 1e6:.1f} MB over 1e6 calls"
 
