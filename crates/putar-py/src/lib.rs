@@ -5,6 +5,13 @@
 //! items with the GIL released (splitting large batches over the cores) and calls the core crate
 //! `putar` for the math. Shapes, broadcasting rules and scipy's error messages live in the Python
 //! layer (`python/putar/__init__.py`); this file only checks what it needs to stay memory-safe.
+//!
+//! The `fast_*` functions (and `SplineCore.single`) are the exception: each takes one rotation's
+//! Python inputs as they come (a small float64 array or a list of numbers), runs the same
+//! per-item code as the batch function and builds the result object in one call, so a
+//! single-rotation method costs one Python→Rust call instead of several numpy operations. They
+//! return None for any input they do not handle (batches, other dtypes, bad values), and the
+//! Python layer then takes the general path, which raises scipy's errors.
 
 // `!(a > b)` routes NaN to the error branch on purpose, as in the core crate.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
