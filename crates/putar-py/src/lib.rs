@@ -5,12 +5,19 @@
 //! items with the GIL released (splitting large batches over the cores) and calls the core crate
 //! `putar` for the math. Shapes, broadcasting rules and scipy's error messages live in the Python
 //! layer (`python/putar/__init__.py`); this file only checks what it needs to stay memory-safe.
+//!
+//! The `fast_*` functions (and `SplineCore.single`) are the exception: each takes one rotation's
+//! Python inputs as they come (a small float64 array or a list of numbers), runs the same
+//! per-item code as the batch function and builds the result object in one call, so a
+//! single-rotation method costs one Python→Rust call instead of several numpy operations. They
+//! return None for any input they do not handle (batches, other dtypes, bad values), and the
+//! Python layer then takes the general path, which raises scipy's errors.
 
 // `!(a > b)` routes NaN to the error branch on purpose, as in the core crate.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use numpy::ndarray::IxDyn;
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::{PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use putar::batch::Batch;
 use putar::{DMat3, DQuat, DVec3, EulerSeq};
 use pyo3::exceptions::PyValueError;
@@ -254,10 +261,67 @@ fn scipy_sign(m: &DMat3, q: DQuat) -> DQuat {
     }
 }
 
-/// Quaternions of matrices (…, 3, 3). Returns (quats, first index with det ≤ 0 or −1, first
-/// index with non-finite entries or −1). Matrices that are orthogonal to scipy's tolerance
-/// (M Mᵀ ≈ I with rtol 1e-5, atol 1e-12) use the exact Shepperd conversion, others the nearest
-/// rotation (orthogonal polar factor); `assume_valid` skips the checks.
+/// scipy's sign for a matrix it first orthogonalizes: Shepperd's case on the orthogonal factor
+/// R(q) is the first largest of R00, R11, R22 and the trace, which for a unit q is the first
+/// largest of x², y², z², w² (R00 − R11 = 2x² − 2y², trace − R00 = 2w² − 2x², …), and that
+/// component is made positive.
+fn largest_positive(q: DQuat) -> DQuat {
+    let a = q.to_array();
+    let mut k = 0;
+    for i in 1..4 {
+        if a[i] * a[i] > a[k] * a[k] {
+            k = i;
+        }
+    }
+    if a[k] < 0.0 {
+        -q
+    } else {
+        q
+    }
+}
+
+/// Why `from_matrix` cannot convert a matrix (the Python layer raises scipy's errors).
+enum MatrixFault {
+    /// An entry is NaN or infinite.
+    NonFinite,
+    /// det ≤ 0: a reflection or a singular matrix.
+    Determinant,
+}
+
+/// One matrix's quaternion, shared by the batch and the single-rotation paths so both give
+/// the same bits. Orthogonal matrices (scipy's tolerance: M Mᵀ ≈ I with rtol 1e-5, atol
+/// 1e-12) use the exact Shepperd conversion, others the nearest rotation (orthogonal polar
+/// factor); `assume_valid` skips the checks.
+#[inline(always)]
+fn matrix_quat(mat: &DMat3, assume_valid: bool) -> Result<DQuat, MatrixFault> {
+    if assume_valid {
+        return Ok(scipy_sign(mat, DQuat::from_mat3(mat).normalize()));
+    }
+    if !mat.is_finite() {
+        return Err(MatrixFault::NonFinite);
+    }
+    if mat.determinant() <= 0.0 {
+        return Err(MatrixFault::Determinant);
+    }
+    let g = *mat * mat.transpose();
+    let mut ortho = true;
+    for r in 0..3 {
+        for c in 0..3 {
+            let e = if r == c { 1.0 } else { 0.0 };
+            if !((g.get(r, c) - e).abs() <= 1e-12 + 1e-5 * e) {
+                ortho = false;
+            }
+        }
+    }
+    Ok(if ortho {
+        scipy_sign(mat, DQuat::from_mat3(mat).normalize())
+    } else {
+        DQuat::from_mat3_nearest(mat).map_or(DQuat::NAN, largest_positive)
+    })
+}
+
+/// Quaternions of matrices (…, 3, 3) (see `matrix_quat`). Returns (quats, first index with
+/// det ≤ 0 or −1, first index with non-finite entries or −1).
 #[pyfunction]
 fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> PyResult<(Out<'py>, i64, i64)> {
     let m = data(&matrix, 9, "matrix")?;
@@ -266,7 +330,6 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
         return Err(PyValueError::new_err("matrix: expected shape (..., 3, 3)"));
     }
     let lead = &sh[..sh.len() - 2];
-    let n = m.len() / 9;
     let out = new_out(py, &with_tail(lead, &[4]));
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
@@ -274,36 +337,16 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
     let bad_fin = std::sync::atomic::AtomicI64::new(i64::MAX);
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
-            let mat = mat_at(m, i);
-            if assume_valid {
-                put_quat(o, scipy_sign(&mat, DQuat::from_mat3(&mat).normalize()));
-                return;
-            }
-            if !mat.is_finite() {
-                bad_fin.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
-                put_quat(o, DQuat::NAN);
-                return;
-            }
-            let det = mat.determinant();
-            if det <= 0.0 {
-                bad_det.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
-                put_quat(o, DQuat::NAN);
-                return;
-            }
-            let g = mat * mat.transpose();
-            let mut ortho = true;
-            for r in 0..3 {
-                for c in 0..3 {
-                    let e = if r == c { 1.0 } else { 0.0 };
-                    if !((g.get(r, c) - e).abs() <= 1e-12 + 1e-5 * e) {
-                        ortho = false;
-                    }
+            let q = match matrix_quat(&mat_at(m, i), assume_valid) {
+                Ok(q) => q,
+                Err(MatrixFault::NonFinite) => {
+                    bad_fin.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
+                    DQuat::NAN
                 }
-            }
-            let q = if ortho {
-                scipy_sign(&mat, DQuat::from_mat3(&mat).normalize())
-            } else {
-                DQuat::from_mat3_nearest(&mat).unwrap_or(DQuat::NAN)
+                Err(MatrixFault::Determinant) => {
+                    bad_det.fetch_min(i as i64, std::sync::atomic::Ordering::Relaxed);
+                    DQuat::NAN
+                }
             };
             put_quat(o, q);
         })
@@ -317,7 +360,6 @@ fn from_matrix<'py>(py: Python<'py>, matrix: Arr<'py>, assume_valid: bool) -> Py
             v
         }
     };
-    let _ = n;
     Ok((out, f(bad_det), f(bad_fin)))
 }
 
@@ -568,11 +610,32 @@ fn power<'py>(py: Python<'py>, quat: Arr<'py>, n: f64) -> PyResult<Out<'py>> {
     Ok(out)
 }
 
-/// Slerp through key rotations at strictly increasing `times`, evaluated at `t` (all inside
-/// [times[0], times[-1]]; checked by the caller). Segment i uses keys i, i+1 with the relative
-/// rotation's rotation vector scaled by the fraction, as scipy does.
+/// The relative rotation of keys i and i + 1 as (unit axis, angle in [0, π]).
+fn key_delta(k: &[f64], i: usize) -> (DVec3, f64) {
+    (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_axis_angle()
+}
+
+/// Index of the segment holding time `x`: the last i with times[i] <= x, clamped to a valid
+/// segment (at least 2 key times).
+#[inline(always)]
+fn segment_of(tk: &[f64], x: f64) -> usize {
+    tk.partition_point(|&v| v < x).saturating_sub(1).min(tk.len() - 2)
+}
+
+/// Slerp inside segment `seg` (with its `key_delta`) at time `x`, for 3 or more keys.
+#[inline(always)]
+fn slerp_in_segment(k: &[f64], tk: &[f64], seg: usize, delta: (DVec3, f64), x: f64) -> DQuat {
+    let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
+    let (axis, angle) = delta;
+    (quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha)).normalize()
+}
+
+/// Slerp through key rotations at strictly increasing `times`, evaluated at `t`; None when a
+/// time is outside [times[0], times[-1]] or NaN (the caller raises scipy's error). Segment i
+/// uses keys i, i+1 with the relative rotation's rotation vector scaled by the fraction, as
+/// scipy does.
 #[pyfunction]
-fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> PyResult<Out<'py>> {
+fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> PyResult<Option<Out<'py>>> {
     let k = data(&keys, 4, "keys")?;
     let tk = data(&times, 1, "times")?;
     let tt = data(&t, 1, "t")?;
@@ -580,10 +643,15 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
     if tk.len() != nk || nk < 2 {
         return Err(PyValueError::new_err("slerp: need at least 2 keys, one time per key"));
     }
+    // The range check in one pass here instead of two numpy reductions in Python;
+    // `x >= lo && x <= hi` is false for NaN, which scipy reports as out of range too.
+    let (lo, hi) = (tk[0], tk[nk - 1]);
+    if !tt.iter().all(|&x| x >= lo && x <= hi) {
+        return Ok(None);
+    }
     // Per segment: the relative rotation as (unit axis, angle in [0, π]); then each sample is
     // one sin/cos (from_axis_angle) and one product.
-    let deltas: Vec<(DVec3, f64)> =
-        (0..nk - 1).map(|i| (quat_at(k, i).conjugate() * quat_at(k, i + 1)).to_axis_angle()).collect();
+    let deltas: Vec<(DVec3, f64)> = (0..nk - 1).map(|i| key_delta(k, i)).collect();
     let out = new_out(py, &[tt.len(), 4]);
     let mut w = out.readwrite();
     let o = w.as_slice_mut()?;
@@ -610,21 +678,16 @@ fn slerp<'py>(py: Python<'py>, keys: Arr<'py>, times: Arr<'py>, t: Arr<'py>) -> 
             })
         });
         drop(w);
-        return Ok(out);
+        return Ok(Some(out));
     }
     py.allow_threads(|| {
         for_each_out::<4, _>(o, |i, o| {
-            let x = tt[i];
-            // index of the segment: last i with times[i] <= x, clamped to a valid segment.
-            let seg = tk.partition_point(|&v| v < x).saturating_sub(1).min(nk - 2);
-            let alpha = (x - tk[seg]) / (tk[seg + 1] - tk[seg]);
-            let (axis, angle) = deltas[seg];
-            let q = quat_at(k, seg) * DQuat::from_axis_angle(axis, angle * alpha);
-            put_quat(o, q.normalize())
+            let seg = segment_of(tk, tt[i]);
+            put_quat(o, slerp_in_segment(k, tk, seg, deltas[seg], tt[i]))
         })
     });
     drop(w);
-    Ok(out)
+    Ok(Some(out))
 }
 
 /// Markley means of groups: quats (g, m, 4) and weights (g, m) → (g, 4).
@@ -783,6 +846,24 @@ impl SplineCore {
         let inner =
             putar::RotationSpline::try_new(t, &qs).map_err(|e| PyValueError::new_err(e.to_string()))?;
         Ok(Self { inner })
+    }
+
+    /// At one scalar time `t` (float or int): a single rotation (order 0, built by `cls`), or
+    /// the angular rate (1) / acceleration (2) as a (3,) array; None for other inputs.
+    fn single<'py>(
+        &self,
+        cls: &Bound<'py, PyAny>,
+        t: &Bound<'py, PyAny>,
+        order: &Bound<'py, PyAny>,
+    ) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let (Some(x), Ok(order)) = (scalar_of(t), order.extract::<u8>()) else { return Ok(None) };
+        let s = &self.inner;
+        match order {
+            0 => make_single(cls, s.rotation(x)).map(Some),
+            1 => array_of(cls.py(), &[3], &s.angular_rate(x).to_array()).map(Some),
+            2 => array_of(cls.py(), &[3], &s.angular_acceleration(x).to_array()).map(Some),
+            _ => Ok(None),
+        }
     }
 
     /// Rotations (order 0: (n, 4)), angular rates (1) or accelerations (2: (n, 3)) at `t`.
@@ -969,6 +1050,526 @@ fn fast_mul<'py>(
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
     let (Some(a), Some(b)) = (single_quat(p), single_quat(q)) else { return Ok(None) };
     make_single(cls, (a * b).normalize()).map(Some)
+}
+
+/// The truth value of a Python object (`degrees`, `canonical`, … accept any object, as in
+/// scipy); an object whose `__bool__` raises sends the call to the general path.
+fn truthy(obj: &Bound<'_, PyAny>) -> Option<bool> {
+    obj.is_truthy().ok()
+}
+
+/// A 3-letter Euler sequence given as a str ("xyz", "ZXZ", …); None for anything else, so the
+/// general path raises scipy's error for it.
+fn seq3(seq: &Bound<'_, PyAny>) -> Option<EulerSeq> {
+    let s = seq.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()?;
+    if s.len() != 3 {
+        return None;
+    }
+    s.parse::<EulerSeq>().ok()
+}
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// A fresh float64 numpy array of shape `shape` holding `v` (row-major).
+fn array_of<'py>(py: Python<'py>, shape: &[usize], v: &[f64]) -> PyResult<Bound<'py, PyAny>> {
+    let out = new_out(py, shape);
+    // SAFETY: `out` was just created and is not shared yet; its length is the product of
+    // `shape`, which the callers make equal to v.len() (checked by copy_from_slice).
+    unsafe { out.as_slice_mut() }.map_err(|e| PyValueError::new_err(e.to_string()))?.copy_from_slice(v);
+    Ok(out.into_any())
+}
+
+/// One 3×3 matrix, row-major: a float64 (3, 3) C-contiguous array, or a list/tuple of 3 rows
+/// that `small_floats` reads (lists/tuples of numbers or float64 (3,) arrays).
+fn small_matrix(obj: &Bound<'_, PyAny>) -> Option<[f64; 9]> {
+    if let Ok(a) = obj.downcast::<numpy::PyArray2<f64>>() {
+        if a.shape() != [3, 3] || !a.is_c_contiguous() {
+            return None;
+        }
+        // SAFETY: a C-contiguous f64 array of 9 elements, read while holding the GIL (no Rust
+        // code holds a mutable borrow of a Python-visible array then), copied out at once.
+        let s = unsafe { a.as_slice() }.ok()?;
+        return s.try_into().ok();
+    }
+    if obj.is_instance_of::<pyo3::types::PyList>() || obj.is_instance_of::<pyo3::types::PyTuple>() {
+        let seq = obj.downcast::<pyo3::types::PySequence>().ok()?;
+        if seq.len().ok()? != 3 {
+            return None;
+        }
+        let mut m = [0.0; 9];
+        for (r, row) in m.chunks_exact_mut(3).enumerate() {
+            row.copy_from_slice(&small_floats::<3>(&seq.get_item(r).ok()?)?);
+        }
+        return Some(m);
+    }
+    None
+}
+
+/// `Rotation.from_matrix` for one 3×3 matrix (see `small_matrix`); None otherwise and for the
+/// matrices the general path reports (non-finite, det ≤ 0).
+#[pyfunction]
+fn fast_from_matrix<'py>(
+    cls: &Bound<'py, PyAny>,
+    matrix: &Bound<'py, PyAny>,
+    assume_valid: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(m), Some(assume_valid)) = (small_matrix(matrix), truthy(assume_valid)) else { return Ok(None) };
+    match matrix_quat(&mat_at(&m, 0), assume_valid) {
+        Ok(q) => make_single(cls, q).map(Some),
+        Err(_) => Ok(None),
+    }
+}
+
+/// A valid 1- or 2-letter sequence ("z", "XY", …) padded to 3 letters the way the Python
+/// layer's `_pad_seq` does (the added axes get angle 0); None otherwise.
+fn short_seq(seq: &Bound<'_, PyAny>) -> Option<EulerSeq> {
+    let s = seq.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()?.as_bytes();
+    let letters: &[u8] = if s.first()?.is_ascii_lowercase() { b"xyz" } else { b"XYZ" };
+    if s.len() > 2 || !s.iter().all(|c| letters.contains(c)) || (s.len() == 2 && s[0] == s[1]) {
+        return None;
+    }
+    let mut p = [s[0], 0, 0];
+    let mut n = s.len();
+    if n == 2 {
+        p[1] = s[1];
+    }
+    for &c in letters {
+        if n == 3 {
+            break;
+        }
+        if c != p[n - 1] {
+            p[n] = c;
+            n += 1;
+        }
+    }
+    std::str::from_utf8(&p).ok()?.parse::<EulerSeq>().ok()
+}
+
+/// The angles of a single rotation for `from_euler` with a sequence of `n` letters: n numbers
+/// (float64 (n,) array or list/tuple), or one number for a 1-letter sequence; zero-padded.
+fn euler_angles(angles: &Bound<'_, PyAny>, n: usize) -> Option<[f64; 3]> {
+    match n {
+        3 => small_floats::<3>(angles),
+        2 => small_floats::<2>(angles).map(|a| [a[0], a[1], 0.0]),
+        1 => scalar_of(angles).or_else(|| small_floats::<1>(angles).map(|a| a[0])).map(|a| [a, 0.0, 0.0]),
+        _ => None,
+    }
+}
+
+/// `Rotation.from_euler` for one rotation: a 1- to 3-letter sequence and as many angles
+/// (float64 array or list/tuple of numbers; a number for 1 letter). Runs the same batch kernel
+/// on one item as the general path; None for any other input.
+#[pyfunction]
+fn fast_from_euler<'py>(
+    cls: &Bound<'py, PyAny>,
+    seq: &Bound<'py, PyAny>,
+    angles: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    // The angles first: rejecting an array of many rotations is then one type check.
+    let Some(n) = seq.downcast::<pyo3::types::PyString>().ok().and_then(|s| s.len().ok()) else {
+        return Ok(None);
+    };
+    let Some(mut a) = euler_angles(angles, n) else { return Ok(None) };
+    let seq = if n == 3 { seq3(seq) } else { short_seq(seq) };
+    let (Some(s), Some(degrees)) = (seq, truthy(degrees)) else { return Ok(None) };
+    if degrees {
+        a = [a[0] * DEG, a[1] * DEG, a[2] * DEG];
+    }
+    let mut q = [DQuat::IDENTITY];
+    if Batch::best().euler_to_quats(s, &[a], &mut q).is_err() {
+        return Ok(None);
+    }
+    make_single(cls, q[0]).map(Some)
+}
+
+/// `Rotation.as_euler` of a single rotation in a 3-letter sequence: the same batch kernel on
+/// one item; None otherwise and at gimbal lock (the general path warns).
+#[pyfunction]
+fn fast_as_euler<'py>(
+    rot: &Bound<'py, PyAny>,
+    seq: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(s)) = (single_quat(rot), seq3(seq)) else { return Ok(None) };
+    let Some(degrees) = truthy(degrees) else { return Ok(None) };
+    let mut e = [[0.0; 3]];
+    match Batch::best().quats_to_euler(s, &[q], &mut e) {
+        Ok(0) => {}
+        _ => return Ok(None),
+    }
+    let mut e = e[0];
+    if degrees {
+        let scale = 180.0 / std::f64::consts::PI;
+        e = [e[0] * scale, e[1] * scale, e[2] * scale];
+    }
+    array_of(rot.py(), &[3], &e).map(Some)
+}
+
+/// `Rotation.as_quat` of a single rotation: a (4,) array; None otherwise.
+#[pyfunction]
+fn fast_as_quat<'py>(
+    rot: &Bound<'py, PyAny>,
+    canonical: &Bound<'py, PyAny>,
+    scalar_first: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(mut q) = single_quat(rot) else { return Ok(None) };
+    let (Some(canonical), Some(scalar_first)) = (truthy(canonical), truthy(scalar_first)) else {
+        return Ok(None);
+    };
+    if canonical {
+        q = q.canonical();
+    }
+    let v = if scalar_first { q.to_wxyz_array() } else { q.to_array() };
+    array_of(rot.py(), &[4], &v).map(Some)
+}
+
+/// `Rotation.as_matrix` of a single rotation: a (3, 3) array; None otherwise.
+#[pyfunction]
+fn fast_as_matrix<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    let r = q.to_mat3_homogeneous().to_rows();
+    let v = [r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]];
+    array_of(rot.py(), &[3, 3], &v).map(Some)
+}
+
+/// `Rotation.inv` of a single rotation; None otherwise.
+#[pyfunction]
+fn fast_inv<'py>(cls: &Bound<'py, PyAny>, rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    make_single(cls, q.conjugate()).map(Some)
+}
+
+/// `Rotation.magnitude` of a single rotation as a numpy float64 scalar (what indexing the
+/// general path's (1,) result gives, and what scipy returns); None otherwise.
+#[pyfunction]
+fn fast_magnitude<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    let py = rot.py();
+    let mut x = q.angle();
+    let descr = numpy::dtype::<f64>(py);
+    // SAFETY: PyArray_Scalar copies one f64 from `x` into a new numpy scalar of dtype float64
+    // (no base object, descr is borrowed, not stolen); it returns a new reference or NULL
+    // with an exception set, which from_owned_ptr_or_err turns into a PyErr.
+    let obj = unsafe {
+        let p = numpy::PY_ARRAY_API.PyArray_Scalar(
+            py,
+            (&mut x as *mut f64).cast(),
+            descr.as_dtype_ptr(),
+            std::ptr::null_mut(),
+        );
+        Bound::from_owned_ptr_or_err(py, p)?
+    };
+    Ok(Some(obj))
+}
+
+/// `Rotation.from_rotvec` for one rotation vector (float64 (3,) array or list/tuple of 3
+/// numbers), degrees if `degrees` is truthy; None otherwise.
+#[pyfunction]
+fn fast_from_rotvec<'py>(
+    cls: &Bound<'py, PyAny>,
+    rotvec: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(v), Some(degrees)) = (small_floats::<3>(rotvec), truthy(degrees)) else { return Ok(None) };
+    // The same product as `from_rotvec` (whose scale is 1.0 without degrees).
+    let scale = if degrees { DEG } else { 1.0 };
+    make_single(cls, DQuat::from_rotation_vector(DVec3::from_array(v) * scale)).map(Some)
+}
+
+/// `Rotation.as_rotvec` of a single rotation: a (3,) array; None otherwise.
+#[pyfunction]
+fn fast_as_rotvec<'py>(
+    rot: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(degrees)) = (single_quat(rot), truthy(degrees)) else { return Ok(None) };
+    let scale = if degrees { 180.0 / std::f64::consts::PI } else { 1.0 };
+    array_of(rot.py(), &[3], &(q.to_rotation_vector() * scale).to_array()).map(Some)
+}
+
+/// `Rotation.from_mrp` for one parameter vector (float64 (3,) array or list/tuple of 3
+/// numbers); None otherwise.
+#[pyfunction]
+fn fast_from_mrp<'py>(
+    cls: &Bound<'py, PyAny>,
+    mrp: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(v) = small_floats::<3>(mrp) else { return Ok(None) };
+    make_single(cls, DQuat::from_mrp(DVec3::from_array(v))).map(Some)
+}
+
+/// `Rotation.as_mrp` of a single rotation: a (3,) array; None otherwise.
+#[pyfunction]
+fn fast_as_mrp<'py>(rot: &Bound<'py, PyAny>) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(q) = single_quat(rot) else { return Ok(None) };
+    array_of(rot.py(), &[3], &q.to_mrp().to_array()).map(Some)
+}
+
+/// A numpy bool scalar (`numpy.True_` / `numpy.False_`, what indexing a bool array gives).
+fn np_bool(py: Python<'_>, b: bool) -> PyResult<Bound<'_, PyAny>> {
+    let mut x = u8::from(b);
+    let descr = numpy::dtype::<bool>(py);
+    // SAFETY: PyArray_Scalar copies one byte (0 or 1, a valid numpy bool) from `x` into a
+    // numpy bool scalar (descr borrowed, no base); it returns a new reference or NULL with an
+    // exception set, which from_owned_ptr_or_err turns into a PyErr.
+    unsafe {
+        let p = numpy::PY_ARRAY_API.PyArray_Scalar(
+            py,
+            (&mut x as *mut u8).cast(),
+            descr.as_dtype_ptr(),
+            std::ptr::null_mut(),
+        );
+        Bound::from_owned_ptr_or_err(py, p)
+    }
+}
+
+/// `Rotation.approx_equal` of two single rotations with a scalar `atol` (radians): the angle of
+/// other · self⁻¹ below atol, as a numpy bool; None otherwise.
+#[pyfunction]
+fn fast_approx_equal<'py>(
+    p: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+    atol: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(a), Some(b), Some(tol)) = (single_quat(p), single_quat(q), scalar_of(atol)) else {
+        return Ok(None);
+    };
+    np_bool(p.py(), (b * a.conjugate()).angle() < tol).map(Some)
+}
+
+/// `Rotation.__pow__` of a single rotation with a float or int exponent (as the general path:
+/// 0 → identity, −1 → inverse, 1 → copy, else the rotation vector scaled); None otherwise.
+#[pyfunction]
+fn fast_pow<'py>(
+    cls: &Bound<'py, PyAny>,
+    rot: &Bound<'py, PyAny>,
+    n: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(n)) = (single_quat(rot), scalar_of(n)) else { return Ok(None) };
+    let r = if n == 0.0 {
+        DQuat::IDENTITY
+    } else if n == -1.0 {
+        q.conjugate()
+    } else if n == 1.0 {
+        q
+    } else {
+        DQuat::from_rotation_vector(q.to_rotation_vector() * n)
+    };
+    make_single(cls, r).map(Some)
+}
+
+/// `Rotation.identity()`: one identity rotation.
+#[pyfunction]
+fn fast_identity<'py>(cls: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    make_single(cls, DQuat::IDENTITY)
+}
+
+/// `Rotation.__init__` for one quaternion (float64 (4,) array or 4 numbers): sets `_quat`
+/// and `_single` on `obj` and returns True; False (nothing set) for other inputs, zero or
+/// NaN norms, or `normalize=False, copy=False` (which keeps the caller's array).
+#[pyfunction]
+fn fast_init(
+    obj: &Bound<'_, PyAny>,
+    quat: &Bound<'_, PyAny>,
+    normalize: &Bound<'_, PyAny>,
+    copy: &Bound<'_, PyAny>,
+    scalar_first: &Bound<'_, PyAny>,
+) -> PyResult<bool> {
+    let Some(v) = small_floats::<4>(quat) else { return Ok(false) };
+    let (Some(normalize), Some(copy), Some(scalar_first)) =
+        (truthy(normalize), truthy(copy), truthy(scalar_first))
+    else {
+        return Ok(false);
+    };
+    if !normalize && !copy {
+        return Ok(false);
+    }
+    let mut q = if scalar_first { DQuat::from_xyzw(v[1], v[2], v[3], v[0]) } else { DQuat::from_array(v) };
+    if normalize {
+        let n = q.length();
+        if !(n > 0.0 && n.is_finite()) {
+            return Ok(false);
+        }
+        q /= n;
+    }
+    let py = obj.py();
+    obj.setattr(pyo3::intern!(py, "_quat"), array_of(py, &[1, 4], &q.to_array())?)?;
+    obj.setattr(pyo3::intern!(py, "_single"), true)?;
+    Ok(true)
+}
+
+/// `order` of the Davenport functions: "e"/"extrinsic" → true, "i"/"intrinsic" → false.
+fn davenport_order(order: &Bound<'_, PyAny>) -> Option<bool> {
+    match order.downcast::<pyo3::types::PyString>().ok()?.to_str().ok()? {
+        "e" | "extrinsic" => Some(true),
+        "i" | "intrinsic" => Some(false),
+        _ => None,
+    }
+}
+
+/// 1 to 3 axes for a single Davenport rotation: a float64 (n, 3) C-contiguous array, one (3,)
+/// axis, or a list/tuple of n axes that `small_floats` reads; with n.
+fn davenport_axes(obj: &Bound<'_, PyAny>) -> Option<([DVec3; 3], usize)> {
+    let mut ax = [DVec3::ZERO; 3];
+    if let Some(v) = small_floats::<3>(obj) {
+        // One axis given as a vector, unless it is a list of three 3-vectors (handled below).
+        ax[0] = DVec3::from_array(v);
+        return Some((ax, 1));
+    }
+    if let Ok(a) = obj.downcast::<numpy::PyArray2<f64>>() {
+        let n = a.shape()[0];
+        if a.shape()[1] != 3 || !(1..=3).contains(&n) || !a.is_c_contiguous() {
+            return None;
+        }
+        // SAFETY: a C-contiguous f64 array of 3n elements, read while holding the GIL (no Rust
+        // code holds a mutable borrow of a Python-visible array then), copied out at once.
+        let s = unsafe { a.as_slice() }.ok()?;
+        for (k, a) in ax.iter_mut().enumerate().take(n) {
+            *a = vec_at(s, k);
+        }
+        return Some((ax, n));
+    }
+    if obj.is_instance_of::<pyo3::types::PyList>() || obj.is_instance_of::<pyo3::types::PyTuple>() {
+        let seq = obj.downcast::<pyo3::types::PySequence>().ok()?;
+        let n = seq.len().ok()?;
+        if !(1..=3).contains(&n) {
+            return None;
+        }
+        for (k, a) in ax.iter_mut().enumerate().take(n) {
+            *a = DVec3::from_array(small_floats::<3>(&seq.get_item(k).ok()?)?);
+        }
+        return Some((ax, n));
+    }
+    None
+}
+
+/// Axes divided by their norms and checked for orthogonality of consecutive axes the way the
+/// Python layer does it with numpy (norm √((x² + y²) + z²), dot (a₀b₀ + a₁b₁) + a₂b₂), so a
+/// fast-path result is bit-identical; None when a norm is zero or non-finite or a check fails
+/// (`symmetric`: |dot| > 1e-7 fails, as in from_davenport; otherwise dot ≥ 1e-7, as in
+/// as_davenport), which leaves the input to the general path and its errors.
+fn unit_orthogonal_axes(ax: &mut [DVec3], symmetric: bool) -> Option<()> {
+    for a in ax.iter_mut() {
+        let n = (a.x * a.x + a.y * a.y + a.z * a.z).sqrt();
+        if !(n > 0.0 && n.is_finite()) {
+            return None;
+        }
+        *a = DVec3::new(a.x / n, a.y / n, a.z / n);
+    }
+    for w in ax.windows(2) {
+        let d = w[0].x * w[1].x + w[0].y * w[1].y + w[0].z * w[1].z;
+        let bad = if symmetric { d.abs() > 1e-7 } else { d >= 1e-7 };
+        if bad || d.is_nan() {
+            return None;
+        }
+    }
+    Some(())
+}
+
+/// `Rotation.from_davenport` for one rotation: 1 to 3 axes and as many angles (a number for one
+/// axis); None for any other input and for inputs the general path rejects.
+#[pyfunction]
+fn fast_from_davenport<'py>(
+    cls: &Bound<'py, PyAny>,
+    axes: &Bound<'py, PyAny>,
+    order: &Bound<'py, PyAny>,
+    angles: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(extrinsic), Some((mut ax, n))) = (davenport_order(order), davenport_axes(axes)) else {
+        return Ok(None);
+    };
+    let (Some(mut an), Some(degrees)) = (euler_angles(angles, n), truthy(degrees)) else { return Ok(None) };
+    if unit_orthogonal_axes(&mut ax[..n], true).is_none() {
+        return Ok(None);
+    }
+    if degrees {
+        an = an.map(|x| x * DEG);
+    }
+    make_single(cls, DQuat::from_davenport(&ax[..n], &an[..n], extrinsic)).map(Some)
+}
+
+/// `Rotation.as_davenport` of a single rotation about 3 axes; None otherwise, for inputs the
+/// general path rejects, and at gimbal lock (the general path warns).
+#[pyfunction]
+fn fast_as_davenport<'py>(
+    rot: &Bound<'py, PyAny>,
+    axes: &Bound<'py, PyAny>,
+    order: &Bound<'py, PyAny>,
+    degrees: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let (Some(q), Some(extrinsic), Some((mut ax, 3)), Some(degrees)) =
+        (single_quat(rot), davenport_order(order), davenport_axes(axes), truthy(degrees))
+    else {
+        return Ok(None);
+    };
+    if unit_orthogonal_axes(&mut ax, false).is_none() {
+        return Ok(None);
+    }
+    let (a, lock) = q.to_davenport(ax, extrinsic);
+    if lock {
+        return Ok(None);
+    }
+    let scale = if degrees { 180.0 / std::f64::consts::PI } else { 1.0 };
+    array_of(rot.py(), &[3], &a.map(|x| x * scale)).map(Some)
+}
+
+/// A Python float (or float subclass such as numpy.float64) or int as f64.
+fn scalar_of(obj: &Bound<'_, PyAny>) -> Option<f64> {
+    if let Ok(f) = obj.downcast::<pyo3::types::PyFloat>() {
+        return Some(f.value());
+    }
+    if obj.is_exact_instance_of::<pyo3::types::PyInt>() {
+        return obj.extract::<f64>().ok();
+    }
+    None
+}
+
+/// `Slerp.__call__` at one scalar time inside [times[0], times[-1]]: keys (k, 4) and times
+/// (k,) as stored by `Slerp`, the same computation as `slerp` on one item; None otherwise
+/// (arrays of times, times out of range or NaN: the general path handles or reports them).
+#[pyfunction]
+fn fast_slerp<'py>(
+    cls: &Bound<'py, PyAny>,
+    keys: &Bound<'py, PyAny>,
+    times: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let Some(x) = scalar_of(t) else { return Ok(None) };
+    let (Ok(ka), Ok(ta)) =
+        (keys.downcast::<numpy::PyArray2<f64>>(), times.downcast::<numpy::PyArray1<f64>>())
+    else {
+        return Ok(None);
+    };
+    if !ka.is_c_contiguous() || !ta.is_contiguous() {
+        return Ok(None);
+    }
+    // SAFETY: contiguous f64 arrays read while holding the GIL (no Rust code holds a mutable
+    // borrow of a Python-visible array then).
+    let (Ok(k), Ok(tk)) = (unsafe { ka.as_slice() }, unsafe { ta.as_slice() }) else { return Ok(None) };
+    let nk = tk.len();
+    if nk < 2 || k.len() != 4 * nk || ka.shape()[1] != 4 {
+        return Ok(None);
+    }
+    // `!(a >= b)` sends NaN to the general path, which raises the range error for it.
+    if !(x >= tk[0]) || !(x <= tk[nk - 1]) {
+        return Ok(None);
+    }
+    let q = if nk == 2 {
+        // As `slerp`'s one-segment branch: the pair kernel at the fraction.
+        let (t0, dt) = (tk[0], tk[1] - tk[0]);
+        let u = if t0 == 0.0 && dt == 1.0 { x } else { (x - t0) / dt };
+        let mut o = [DQuat::IDENTITY];
+        if Batch::best().slerp_pair_at(quat_at(k, 0), quat_at(k, 1), &[u], &mut o).is_err() {
+            return Ok(None);
+        }
+        o[0]
+    } else {
+        let seg = segment_of(tk, x);
+        slerp_in_segment(k, tk, seg, key_delta(k, seg), x)
+    };
+    make_single(cls, q).map(Some)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1262,6 +1863,24 @@ fn _putar(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fast_from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(fast_apply, m)?)?;
     m.add_function(wrap_pyfunction!(fast_mul, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_magnitude, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_slerp, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_rotvec, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_approx_equal, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_pow, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_identity, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_init, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_from_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(fast_as_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(from_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_quat, m)?)?;
     m.add_function(wrap_pyfunction!(as_matrix, m)?)?;

@@ -22,8 +22,26 @@ import numpy as np
 
 from . import _putar
 from ._putar import fast_apply as _fast_apply
+from ._putar import fast_approx_equal as _fast_approx_equal
+from ._putar import fast_as_davenport as _fast_as_davenport
+from ._putar import fast_as_euler as _fast_as_euler
+from ._putar import fast_as_matrix as _fast_as_matrix
+from ._putar import fast_as_mrp as _fast_as_mrp
+from ._putar import fast_as_quat as _fast_as_quat
+from ._putar import fast_from_davenport as _fast_from_davenport
+from ._putar import fast_as_rotvec as _fast_as_rotvec
+from ._putar import fast_from_euler as _fast_from_euler
+from ._putar import fast_from_matrix as _fast_from_matrix
+from ._putar import fast_from_mrp as _fast_from_mrp
 from ._putar import fast_from_quat as _fast_from_quat
+from ._putar import fast_from_rotvec as _fast_from_rotvec
+from ._putar import fast_identity as _fast_identity
+from ._putar import fast_init as _fast_init
+from ._putar import fast_inv as _fast_inv
+from ._putar import fast_magnitude as _fast_magnitude
 from ._putar import fast_mul as _fast_mul
+from ._putar import fast_pow as _fast_pow
+from ._putar import fast_slerp as _fast_slerp
 
 __all__ = [
     "Rotation",
@@ -153,6 +171,8 @@ class Rotation:
     __slots__ = ("_quat", "_single", "__weakref__")
 
     def __init__(self, quat, normalize=True, copy=True, scalar_first=False):
+        if _fast_init(self, quat, normalize, copy, scalar_first):
+            return
         q = _f64(quat)
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
@@ -195,6 +215,9 @@ class Rotation:
         """Initialize from rotation matrices ``(3, 3)`` or ``(..., 3, 3)``. Matrices that are
         not orthogonal are replaced by the nearest rotation (orthogonal polar factor); a
         non-positive determinant raises ValueError. ``assume_valid=True`` skips the checks."""
+        r = _fast_from_matrix(Rotation, matrix, assume_valid)
+        if r is not None:
+            return r
         m = _f64(matrix)
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(
@@ -214,6 +237,9 @@ class Rotation:
     @staticmethod
     def from_rotvec(rotvec, degrees=False):
         """Initialize from rotation vectors (axis × angle), ``(3,)`` or ``(..., 3)``."""
+        r = _fast_from_rotvec(Rotation, rotvec, degrees)
+        if r is not None:
+            return r
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
             want = "(3,) or (N, 3)" if v.ndim < 3 else "(..., 3)"
@@ -223,6 +249,9 @@ class Rotation:
     @staticmethod
     def from_mrp(mrp):
         """Initialize from modified Rodrigues parameters ``(3,)`` or ``(..., 3)``."""
+        r = _fast_from_mrp(Rotation, mrp)
+        if r is not None:
+            return r
         v = _f64(mrp)
         if v.ndim == 0 or v.shape[-1] != 3:
             want = "(3,) or (N, 3)" if v.ndim < 3 else "(..., 3)"
@@ -234,6 +263,9 @@ class Rotation:
         """Initialize from Euler angles. ``seq``: up to 3 letters, lowercase extrinsic
         ('xyz') or uppercase intrinsic ('XYZ'); ``angles`` shape ``(len(seq),)`` for one
         rotation or ``(..., len(seq))`` (a scalar or ``(N,)`` for a 1-letter sequence)."""
+        r = _fast_from_euler(Rotation, seq, angles, degrees)
+        if r is not None:
+            return r
         a = _f64(angles)
         if type(seq) is not str or seq not in _SEQ3:
             _check_seq(seq, upto=a.ndim < 3)
@@ -258,6 +290,9 @@ class Rotation:
         """Initialize from Davenport angles about 1 to 3 axes ``(n, 3)`` or ``(..., n, 3)``
         (consecutive axes must be orthogonal); ``order`` is 'e'/'extrinsic' or
         'i'/'intrinsic'; ``angles`` shape ``(n,)`` or ``(..., n)`` (broadcast with the axes)."""
+        r = _fast_from_davenport(Rotation, axes, order, angles, degrees)
+        if r is not None:
+            return r
         extrinsic = _check_order(order)
         ax = _f64(axes)
         if ax.ndim == 0 or ax.shape[-1] != 3:
@@ -297,6 +332,8 @@ class Rotation:
     @staticmethod
     def identity(num=None, *, shape=None):
         """The identity rotation: single (``num=None``), ``num`` of them, or ``shape``."""
+        if num is None and shape is None:
+            return _fast_identity(Rotation)
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
         if num is not None:
@@ -423,6 +460,10 @@ class Rotation:
         """Quaternions (x, y, z, w; or w, x, y, z with ``scalar_first``), shape ``(4,)`` or
         ``(..., 4)``. ``canonical=True`` picks w ≥ 0 (first non-zero of x, y, z positive
         when w = 0)."""
+        if self._single:
+            q = _fast_as_quat(self, canonical, scalar_first)
+            if q is not None:
+                return q
         if canonical or scalar_first:
             q = _putar.as_quat(self._quat, bool(canonical), bool(scalar_first))
         else:
@@ -431,20 +472,36 @@ class Rotation:
 
     def as_matrix(self):
         """Rotation matrices, shape ``(3, 3)`` or ``(..., 3, 3)``."""
+        if self._single:
+            m = _fast_as_matrix(self)
+            if m is not None:
+                return m
         return self._out(_putar.as_matrix(self._quat))
 
     def as_rotvec(self, degrees=False):
         """Rotation vectors (unit axis × angle, angle in [0, π])."""
+        if self._single:
+            v = _fast_as_rotvec(self, degrees)
+            if v is not None:
+                return v
         return self._out(_putar.as_rotvec(self._quat, 180 / math.pi if degrees else 1.0))
 
     def as_mrp(self):
         """Modified Rodrigues parameters (|p| ≤ 1)."""
+        if self._single:
+            v = _fast_as_mrp(self)
+            if v is not None:
+                return v
         return self._out(_putar.as_mrp(self._quat))
 
     def as_euler(self, seq, degrees=False, *, suppress_warnings=False):
         """Euler angles in the 3-letter sequence ``seq`` (scipy's ranges: first and third in
         [−π, π], middle in [−π/2, π/2] or [0, π]). At gimbal lock the third angle is set to
         zero and a UserWarning is issued unless ``suppress_warnings``."""
+        if self._single:
+            e = _fast_as_euler(self, seq, degrees)
+            if e is not None:
+                return e
         if type(seq) is not str or seq not in _SEQ3:
             _check_seq(seq, exact=True)
         e, lock = _putar.as_euler(self._quat, seq, 180 / math.pi if degrees else 1.0)
@@ -456,6 +513,10 @@ class Rotation:
         """Davenport angles about ``axes`` ``(3, 3)`` or ``(..., 3, 3)`` (axis 1 ⊥ axis 2 ⊥
         axis 3; broadcast with the rotations), in the order of the axes. At gimbal lock the
         third angle is set to zero and a UserWarning is issued unless ``suppress_warnings``."""
+        if self._single:
+            e = _fast_as_davenport(self, axes, order, degrees)
+            if e is not None:
+                return e
         extrinsic = _check_order(order)
         ax = _f64(axes)
         if ax.ndim < 2 or ax.shape[-2] != 3:
@@ -549,6 +610,10 @@ class Rotation:
         """Rotation about the same axis by ``n`` times the angle (angle taken in [0, π])."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
+        if self._single:
+            r = _fast_pow(Rotation, self, n)
+            if r is not None:
+                return r
         if isinstance(n, np.ndarray) or (hasattr(n, "shape") and hasattr(n, "dtype")):
             n = np.asarray(n)
             if n.shape == (1,):
@@ -569,10 +634,18 @@ class Rotation:
 
     def inv(self):
         """The inverse rotations."""
+        if self._single:
+            r = _fast_inv(Rotation, self)
+            if r is not None:
+                return r
         return Rotation._raw(_putar.inv(self._quat), self._single)
 
     def magnitude(self):
         """Rotation angles in radians, in [0, π]."""
+        if self._single:
+            m = _fast_magnitude(self)
+            if m is not None:
+                return m
         m = _putar.magnitude(self._quat)
         return m[0] if self._single else m
 
@@ -587,6 +660,10 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
+        if self._single:
+            r = _fast_approx_equal(self, other, atol)
+            if r is not None:
+                return r
         s1, s2 = self._quat.shape, other._quat.shape
         if not _broadcastable(s1, s2):
             if len(s1) < 3 and len(s2) < 3:
@@ -783,23 +860,21 @@ class Slerp:
 
     def __call__(self, times):
         """Interpolated rotations at ``times`` (scalar → single rotation; 1-d array)."""
+        r = _fast_slerp(Rotation, self._keys, self._times, times)
+        if r is not None:
+            return r
         t = _f64(times)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = t.ndim == 0
-        t0, t1 = self.times[0], self.times[-1]
         if single:
-            # One time: a float comparison instead of two array reductions.
-            x = float(t)
-            bad = not (x >= t0) or not (x <= t1)
             t = t.reshape(1)
-        else:
-            bad = t.size and (not (t.min() >= t0) or not (t.max() <= t1))
-        if bad:
+        q = _putar.slerp(self._keys, self._times, _c(t))
+        if q is None:  # a time outside the key range, or NaN
+            t0, t1 = self.times[0], self.times[-1]
             raise ValueError(
                 f"Interpolation times must be within the range [{t0}, {t1}], both inclusive."
             )
-        q = _putar.slerp(self._keys, self._times, _c(t))
         if single:
             return Rotation._raw(q[0], True)
         return Rotation._raw(q, False)
@@ -838,6 +913,9 @@ class RotationSpline:
         ``times`` (scalar or 1-d; outside the key range the end segments extrapolate)."""
         if order not in [0, 1, 2]:
             raise ValueError("`order` must be 0, 1 or 2.")
+        r = self._core.single(Rotation, times, order)
+        if r is not None:
+            return r
         t = np.asarray(times, dtype=float)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
