@@ -366,8 +366,11 @@ pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
 /// caches, so the output is not read first): far beyond the last-level cache of today's CPUs.
 pub(crate) const STREAM_MIN_BYTES: usize = 16 << 20;
 
-/// How far ahead (in bytes) the streaming loops prefetch their inputs.
-const PREFETCH_BYTES: usize = 4096;
+/// How far ahead (in bytes) the streaming loops prefetch their inputs. 2 KB measured 2–4%
+/// faster than 4 KB (and than 1.5 or 3 KB by less) on 16M-element rotate_each, mul_pairs,
+/// slerp_pairs and to_mat3 split across 2 threads; without the prefetches they are 10–15%
+/// slower.
+const PREFETCH_BYTES: usize = 2048;
 
 /// How far ahead (in bytes) `to_mat3` and `mul_pairs` prefetch their output lines for writing
 /// when the output is cached: at 1,024 elements their inputs and outputs no longer fit in L1
@@ -412,7 +415,8 @@ fn stream_head<L: Lanes, E>(out: &[E]) -> Option<usize> {
     let addr = out.as_ptr() as usize;
     // Groups of N elements are whole multiples of the alignment (N·size: 96, 128 or 288 bytes
     // for 8 f32 vectors, quaternions, matrices), so an aligned start keeps every group aligned.
-    (0..L::N).find(|k| (addr + k * size) % L::STREAM_ALIGN == 0)
+    // A piece of a split call can be shorter than that head: then it is all head.
+    (0..L::N).find(|k| (addr + k * size) % L::STREAM_ALIGN == 0).map(|h| h.min(out.len()))
 }
 
 /// Runs a kernel over `(inputs, out)`, splitting off an unaligned head for streaming stores

@@ -1110,6 +1110,43 @@ mod tests {
         assert!(rayon::broadcast(|_| piece_of_large_output()).iter().all(|f| !f));
     }
 
+    /// A large split call whose last piece is shorter than the aligning scalar head: 3
+    /// elements after whole chunks, at every start offset of the buffers (so every head length
+    /// is needed somewhere). The short piece must be written by the scalar path, not split
+    /// past its end.
+    #[cfg(feature = "rayon")]
+    #[test]
+    fn large_split_with_a_tiny_last_piece_matches_scalar() {
+        let chunks = (lanes::STREAM_MIN_BYTES / core::mem::size_of::<Vec3>()).div_ceil(PARALLEL_CHUNK);
+        let n = chunks * PARALLEL_CHUNK + 3;
+        let mut s = 0x9e37_79b9_u64;
+        let mut next = move || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+        };
+        let q: Vec<Quat> =
+            (0..n + 16).map(|_| Quat::from_xyzw(next(), next(), next(), next()).normalize()).collect();
+        let v: Vec<Vec3> = (0..n + 16).map(|_| Vec3::new(next(), next(), next())).collect();
+        let scalar = Batch::scalar();
+        let best = Batch::best();
+        let mut want = vec![Vec3::ZERO; n];
+        let mut got = vec![Vec3::ZERO; n + 16];
+        let mut wq = vec![Quat::ZERO; n];
+        let mut gq = vec![Quat::ZERO; n + 16];
+        for off in 0..16 {
+            let (qs, vs) = (&q[off..n + off], &v[off..n + off]);
+            scalar.rotate_each(qs, vs, &mut want).unwrap();
+            best.rotate_each(qs, vs, &mut got[off..n + off]).unwrap();
+            assert!(
+                want.iter().zip(&got[off..]).all(|(a, b)| a.abs_diff_eq(*b, 2e-6)),
+                "rotate_each off={off}"
+            );
+            scalar.mul_pairs(qs, &q[..n], &mut wq).unwrap();
+            best.mul_pairs(qs, &q[..n], &mut gq[off..n + off]).unwrap();
+            assert!(wq.iter().zip(&gq[off..]).all(|(a, b)| a.abs_diff_eq(*b, 2e-6)), "mul_pairs off={off}");
+        }
+    }
+
     /// Outputs over 16 MB take the streaming-store path (after a scalar head that aligns the
     /// output to 32 bytes on AVX2, 16 on SSE2). The kernel tables are called directly, so the
     /// `rayon` split (which would cut the output into small pieces) does not hide the path.
