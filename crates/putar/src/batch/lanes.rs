@@ -366,10 +366,10 @@ pub(crate) fn acos_unit<L: Lanes>(d: L) -> L {
 /// caches, so the output is not read first): far beyond the last-level cache of today's CPUs.
 pub(crate) const STREAM_MIN_BYTES: usize = 16 << 20;
 
-/// How far ahead (in bytes) the streaming loops prefetch their inputs. 2 KB measured 2–4%
-/// faster than 4 KB (and than 1.5 or 3 KB by less) on 16M-element rotate_each, mul_pairs,
-/// slerp_pairs and to_mat3 split across 2 threads; without the prefetches they are 10–15%
-/// slower.
+/// How far ahead (in bytes) the streaming loops prefetch their inputs. On 16M-element
+/// rotate_each, mul_pairs, slerp_pairs and to_mat3 split across 2 threads, 2 KB took 1–4% less
+/// thread time than 4 KB in interleaved same-process runs (1.5 and 3 KB in between; a small
+/// effect, within the noise of separate runs); without the prefetches they are 10–15% slower.
 const PREFETCH_BYTES: usize = 2048;
 
 /// How far ahead (in bytes) `to_mat3` and `mul_pairs` prefetch their output lines for writing
