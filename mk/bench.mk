@@ -5,9 +5,13 @@
 
 BENCH_TARGETS += bench-rust
 
+# glibc copies pieces below its non-temporal threshold (~120 MB here) through the cache; at
+# 64 MiB every 16M row's copy reference is the same streaming copy (see report.rs).
+BENCH_GLIBC_TUNABLES := glibc.cpu.x86_non_temporal_threshold=0x4000000
+
 bench-rust:
-	$(CARGO) bench -p putar-benches --bench single --bench batch
-	$(CARGO) run --release -p putar-benches --bin report
+	GLIBC_TUNABLES=$(BENCH_GLIBC_TUNABLES) $(CARGO) bench -p putar-benches --bench single --bench batch
+	GLIBC_TUNABLES=$(BENCH_GLIBC_TUNABLES) $(CARGO) run --release -p putar-benches --bin report
 
 accuracy:
 	$(CARGO) run --release -p putar-benches --bin accuracy

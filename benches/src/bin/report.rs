@@ -254,7 +254,8 @@ fn main() {
                          same thread pool; both move the bytes the kernel reads plus writes. \"of copy ×{n}\" \
                          is putar's traffic per second as a fraction of the {n}-thread copy's: the 80% target \
                          is judged against it (same thread count as putar); \"of copy ×1\" is the fraction of \
-                         the single-thread copy, for reference."
+                         the single-thread copy, for reference.{}",
+                        copy_algorithm_note()
                     ),
                     None => " \"of copy\" is putar's traffic (bytes read + written) per second as a fraction of a \
                          `copy_from_slice` moving the same number of bytes in the same run."
@@ -448,4 +449,23 @@ fn main() {
     }
     fs::write(&out_path, md).expect("write report");
     println!("wrote {} ({} groups)", out_path.display(), res.len());
+}
+
+/// Which memcpy the copy reference ran. glibc streams a copy past the cache (64-byte
+/// non-temporal stores, the fastest way to move large arrays here) only above a size threshold
+/// derived from the cache sizes (~120 MB on this machine); rotate_one's two 100 MB pieces fall
+/// below it and would be copied through the cache, a slower reference than the other rows get.
+/// `make bench` lowers the threshold for the bench process so every row is judged against the
+/// same streaming copy.
+fn copy_algorithm_note() -> String {
+    match std::env::var("GLIBC_TUNABLES") {
+        Ok(v) if v.contains("x86_non_temporal_threshold") => format!(
+            " The copies ran with `GLIBC_TUNABLES={v}` (set by `make bench`): glibc's memcpy streams every \
+             piece past the cache, the same algorithm on every row (by default it would copy rotate_one's \
+             100 MB pieces through the cache, a slower reference)."
+        ),
+        _ => " GLIBC_TUNABLES was not set: pieces below glibc's non-temporal threshold (~120 MB here, so \
+              rotate_one's) were copied through the cache, a slower reference than the other rows'."
+            .to_string(),
+    }
 }
