@@ -67,6 +67,13 @@ pub(crate) const FROM_TO_CAREFUL_COS: f64 = -0.99;
 pub(crate) const FROM_TO_SQ_RANGE_F64: (f64, f64) = (1e-75, 1e75);
 const FROM_TO_SQ_RANGE_F32: (f64, f64) = (1e-9, 1e9);
 
+/// f64 from-to pairs whose squared lengths agree to this relative tolerance (2^-28),
+/// ||a|² − |b|²| ≤ tol·(|a|² + |b|²), take the bisector form of [`from_unit_core_ref`] with
+/// l = (|a|² + |b|²)/2. With g = (|a|² − |b|²)/(|a|² + |b|²), |a||b| = l·√(1 − g²): l is high by
+/// g²/2 ≤ 2^-57 relative, below f64's rounding, and everything the form relies on holds to
+/// that order. Unit inputs, or two vectors scaled alike, are the common case.
+pub(crate) const FROM_TO_EQUAL_LEN_F64: f64 = 1.0 / 268_435_456.0;
+
 /// The from-to fast path for f64 (and the generic fallback of [`Real::from_to_fast`]): `None`
 /// for the careful path (d < −0.99 |a||b|, or |a|² or |b|² outside [`FROM_TO_SQ_RANGE_F64`],
 /// which also catches zero, non-finite and subnormal-squared input). The reference for the
@@ -77,19 +84,32 @@ const FROM_TO_SQ_RANGE_F32: (f64, f64) = (1e-9, 1e9);
 /// (Lagrange: |c|² = (n − d)(n + d)). The choice is branch-free (random pairs are obtuse half
 /// the time), and the norm comes from the identity |q|² = 2·n·m·s (s = |c|² for d < 0, else 1)
 /// rather than from q's components, which shortens the dependency chain (the kernel is
-/// latency-bound): 2n·s and m are both one step after n.
+/// latency-bound): 2n·s and m are both one step after n. When |a| and |b| agree (see
+/// [`FROM_TO_EQUAL_LEN_F64`]) the bisector form of [`from_unit_core_ref`] replaces all this:
+/// one square root instead of two, no selects (a branch, predictable: inputs are normalised,
+/// or not, consistently from one call to the next).
 #[inline(always)]
 pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> {
     let (lo, hi) = if core::mem::size_of::<T>() == 4 { FROM_TO_SQ_RANGE_F32 } else { FROM_TO_SQ_RANGE_F64 };
     let (lo, hi) = (T::from_f64(lo), T::from_f64(hi));
+    let tol = T::from_f64(FROM_TO_EQUAL_LEN_F64);
     let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
-    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-    let (aa, d, bb, k2) = (dot(a, a), dot(a, b), dot(b, b), dot(c, c));
+    let (aa, bb) = (dot(a, a), dot(b, b));
+    let sum = aa + bb;
+    if (aa - bb).abs() <= sum * tol {
+        // |a|² ≈ |b|² ≈ sum/2: the range check is on the sum (inf, zero and subnormal-squared
+        // sums fail it; NaN failed the comparison above).
+        if !(sum > lo + lo && sum < hi + hi) {
+            return None;
+        }
+        return from_unit_core_ref(a, b, T::HALF * sum);
+    }
     if !(aa > lo && aa < hi && bb > lo && bb < hi) {
         return None;
     }
-    let p = aa * bb;
-    let nn = p.sqrt();
+    let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let (d, k2) = (dot(a, b), dot(c, c));
+    let nn = (aa * bb).sqrt();
     if d < nn * T::from_f64(FROM_TO_CAREFUL_COS) {
         return None;
     }
@@ -151,6 +171,25 @@ pub(crate) fn from_unit_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]
     let c = cross(a, h);
     let inv = 1.0 / Real::sqrt(hh);
     Some([c[0] * inv, c[1] * inv, c[2] * inv, (0.5 * hh) * inv].map(T::from_f64))
+}
+
+/// The bisector form for |a|² ≈ |b|² ≈ l (the equal-length branch of [`from_to_fast_ref`]):
+/// with h = a + b, q = (a×h, |h|²/2) / √(l·|h|²). Exact identities for |a| = |b| = √l:
+/// a×h = a×b, |h|²/2 = l + a·b = |a||b| + a·b, and |q|² = |a×h|² + (a·h)² = l·|h|² (Lagrange).
+/// As in [`from_unit_fast_ref`], no rounding is amplified near opposite vectors. `None` (the
+/// careful path) below |h|² = 2(1 + cos)·l at the careful cosine, or for NaN. The reference
+/// of the SSE2 `from_unit_core_f64` in `simd.rs`.
+#[inline(always)]
+fn from_unit_core_ref<T: Real>(a: [T; 3], b: [T; 3], l: T) -> Option<[T; 4]> {
+    let dot = |x: [T; 3], y: [T; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
+    let h = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let hh = dot(h, h);
+    if !(hh >= T::from_f64(FROM_UNIT_CAREFUL_HH) * l) {
+        return None;
+    }
+    let c = [a[1] * h[2] - a[2] * h[1], a[2] * h[0] - a[0] * h[2], a[0] * h[1] - a[1] * h[0]];
+    let inv = T::ONE / (l * hh).sqrt();
+    Some([c[0] * inv, c[1] * inv, c[2] * inv, (T::HALF * hh) * inv])
 }
 
 /// |a + b|² = 2(1 + a·b) at the careful threshold a·b = [`FROM_TO_CAREFUL_COS`].

@@ -98,6 +98,33 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let b01 = _mm_loadu_pd(b.as_ptr());
         let a2 = _mm_load_sd(&a[2]);
         let b2 = _mm_load_sd(&b[2]);
+        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes.
+        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
+        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
+        let (lo, hi) = crate::construct::FROM_TO_SQ_RANGE_F64;
+        let bb = _mm_unpackhi_pd(sq, sq);
+        let sum = _mm_add_sd(sq, bb);
+        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(sq, bb));
+        let mut out = [0.0f64; 4];
+        if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F64 {
+            // sum > 2·lo && sum < 2·hi as one unsigned compare of the bits: sum is a sum of
+            // squares, so +0, positive or +inf here (NaN failed the comparison above).
+            let bits = _mm_cvtsd_f64(sum).to_bits();
+            let (lo2, hi2) = ((lo + lo).to_bits() + 1, (hi + hi).to_bits());
+            if bits.wrapping_sub(lo2) >= hi2 - lo2 {
+                return None;
+            }
+            let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
+            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
+            _mm_storeu_pd(out.as_mut_ptr(), lo);
+            _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+            return Some(out);
+        }
+        // Both squared lengths in range, one packed compare pair (NaN fails both).
+        let ok = _mm_and_pd(_mm_cmpgt_pd(sq, _mm_set1_pd(lo)), _mm_cmplt_pd(sq, _mm_set1_pd(hi)));
+        if _mm_movemask_pd(ok) != 0b11 {
+            return None;
+        }
         // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
         let cxy = _mm_sub_pd(
             _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
@@ -105,20 +132,12 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         );
         let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
         let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
-        // (|a|², |b|²), a·b and |c|², each as (x0·y0 + x2·y2) + x1·y1.
-        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
-        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
+        // a·b and |c|², each as (x0·y0 + x2·y2) + x1·y1.
         let ab = _mm_mul_pd(a01, b01);
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
         let cc = _mm_mul_pd(cxy, cxy);
         let k2 = _mm_add_sd(_mm_add_sd(cc, _mm_mul_sd(cz, cz)), _mm_unpackhi_pd(cc, cc));
-        // Both squared lengths in range, one packed compare pair (NaN fails both).
-        let (lo, hi) = crate::construct::FROM_TO_SQ_RANGE_F64;
-        let ok = _mm_and_pd(_mm_cmpgt_pd(sq, _mm_set1_pd(lo)), _mm_cmplt_pd(sq, _mm_set1_pd(hi)));
-        if _mm_movemask_pd(ok) != 0b11 {
-            return None;
-        }
-        let p = _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq));
+        let p = _mm_mul_sd(sq, bb);
         let nn = _mm_sqrt_sd(p, p);
         if _mm_cvtsd_f64(d) < _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS {
             return None;
@@ -133,10 +152,48 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let inv = _mm_unpacklo_pd(inv, inv);
         let lo = _mm_mul_pd(_mm_mul_pd(cxy, _mm_unpacklo_pd(g, g)), inv);
         let hi = _mm_mul_pd(_mm_unpacklo_pd(_mm_mul_sd(cz, g), h), inv);
-        let mut out = [0.0f64; 4];
         _mm_storeu_pd(out.as_mut_ptr(), lo);
         _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
         Some(out)
+    }
+}
+
+/// The bisector form shared by the f64 unit-vector kernel and the equal-length branch of the
+/// f64 from-to kernel (`construct::from_unit_core_ref`): with h = a + b, q = (a×h, |h|²/2) /
+/// √(l·|h|²) for l = |a|² ≈ |b|² (1 for unit input); `None` when |h|² < 2(1 + cos)·l at the
+/// careful cosine, or NaN. Returns (x, y) and (z, w).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_unit_core_f64(
+    a01: core::arch::x86_64::__m128d,
+    a2: core::arch::x86_64::__m128d,
+    h01: core::arch::x86_64::__m128d,
+    h2: core::arch::x86_64::__m128d,
+    l: core::arch::x86_64::__m128d,
+) -> Option<[core::arch::x86_64::__m128d; 2]> {
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        // |h|² as (h0² + h2²) + h1².
+        let t = _mm_mul_pd(h01, h01);
+        let hh = _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(h2, h2)), _mm_unpackhi_pd(t, t));
+        if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH * _mm_cvtsd_f64(l)) {
+            return None;
+        }
+        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
+        );
+        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
+        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let lhh = _mm_mul_sd(l, hh);
+        let n = _mm_sqrt_sd(lhh, lhh);
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_mul_pd(cxy, inv);
+        let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, _mm_mul_sd(_mm_set_sd(0.5), hh)), inv);
+        Some([lo, hi])
     }
 }
 
@@ -341,10 +398,21 @@ mod from_to_tests {
             };
             let a = [v(), v(), v()];
             let mut b = [v(), v(), v()];
-            match i % 6 {
+            let norm = |v: [f32; 3]| {
+                let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                v.map(|x| x / n)
+            };
+            let mut a = a;
+            match i % 8 {
                 0 => b = a.map(|x| -x * 3.0),
                 1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-7 * a[0]],
                 2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
+                // Equal lengths: a permutation with sign changes, exactly opposite, and unit
+                // vectors normalised in f32; then lengths apart by up to 2^-16.
+                3 => b = [a[1], -a[2], a[0]],
+                4 => b = a.map(|x| -x),
+                5 => (a, b) = (norm(a), norm(b)),
+                6 => b = [a[1], -a[2], a[0] * (1.0 + (next() % 64) as f32 * 2f32.powi(-22))],
                 _ => {}
             }
             let got = super::from_to_fast_f32(a, b);
@@ -375,7 +443,7 @@ mod from_to_tests {
             state
         };
         let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e300, f64::INFINITY, f64::NAN];
-        let (mut fast, mut careful, mut obtuse) = (0, 0, 0);
+        let (mut fast, mut careful, mut obtuse, mut equal) = (0, 0, 0, 0);
         for i in 0..300_000 {
             let mut v = || {
                 let r = next();
@@ -384,10 +452,21 @@ mod from_to_tests {
             };
             let a = [v(), v(), v()];
             let mut b = [v(), v(), v()];
-            match i % 6 {
+            let norm = |v: [f64; 3]| {
+                let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                v.map(|x| x / n)
+            };
+            let mut a = a;
+            match i % 8 {
                 0 => b = a.map(|x| -x * 3.0),
                 1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-9 * a[0]],
                 2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
+                // Equal lengths (the bisector branch): a permutation with sign changes, exactly
+                // opposite, unit vectors; then lengths either side of the 2^-28 tolerance.
+                3 => b = [a[1], -a[2], a[0]],
+                4 => b = a.map(|x| -x),
+                5 => (a, b) = (norm(a), norm(b)),
+                6 => b = [a[1], -a[2], a[0] * (1.0 + (next() % 64) as f64 * 2f64.powi(-32))],
                 _ => {}
             }
             let got = super::from_to_fast_f64(a, b);
@@ -399,14 +478,17 @@ mod from_to_tests {
                     assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
                     fast += 1;
                     obtuse += (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0) as u32;
+                    let sq = |v: [f64; 3]| v.iter().map(|&x| x * x).sum::<f64>();
+                    let (aa, bb) = (sq(a), sq(b));
+                    equal += ((aa - bb).abs() <= (aa + bb) * crate::construct::FROM_TO_EQUAL_LEN_F64) as u32;
                 }
                 (None, None) => careful += 1,
                 _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
             }
         }
         assert!(
-            fast > 50_000 && careful > 40_000 && obtuse > 20_000,
-            "fast {fast}, careful {careful}, obtuse {obtuse}"
+            fast > 50_000 && careful > 40_000 && obtuse > 20_000 && equal > 30_000 && fast - equal > 30_000,
+            "fast {fast} (equal lengths {equal}), careful {careful}, obtuse {obtuse}"
         );
     }
 }
