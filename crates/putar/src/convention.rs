@@ -1216,7 +1216,8 @@ pub mod threejs {
         Quaternion::from_mat3(m)
     }
 
-    /// `Quaternion.setFromUnitVectors(from, to)`.
+    /// `Quaternion.setFromUnitVectors(from, to)`: three.js's contract is unit vectors, so this
+    /// is [`Quaternion::from_unit_vectors`] (same precondition, `debug_assert!`ed).
     ///
     /// ```
     /// use putar::{convention::threejs, DVec3};
@@ -1224,7 +1225,7 @@ pub mod threejs {
     /// assert!((q * DVec3::X).abs_diff_eq(DVec3::Y, 1e-15));
     /// ```
     pub fn set_from_unit_vectors<T: Real>(from: Vector3<T>, to: Vector3<T>) -> Quaternion<T> {
-        Quaternion::from_to_rotation(from, to)
+        Quaternion::from_unit_vectors(from, to)
     }
 
     /// `Quaternion.slerp(b, t)` (shortest path; t is not clamped).
