@@ -73,6 +73,10 @@ const FROM_TO_SQ_RANGE_F32: (f64, f64) = (1e-9, 1e9);
 /// g²/2 ≤ 2^-57 relative, below f64's rounding, and everything the form relies on holds to
 /// that order. Unit inputs, or two vectors scaled alike, are the common case.
 pub(crate) const FROM_TO_EQUAL_LEN_F64: f64 = 1.0 / 268_435_456.0;
+/// The same hand-over for f32 input (computed in f64): 2^-18, so l is high by at most 2^-37
+/// relative, far below f32's rounding, while f32 vectors normalised in f32 (|a|² within a few
+/// 2^-24 of 1) all qualify.
+pub(crate) const FROM_TO_EQUAL_LEN_F32: f64 = 1.0 / 262_144.0;
 
 /// The from-to fast path for f64 (and the generic fallback of [`Real::from_to_fast`]): `None`
 /// for the careful path (d < −0.99 |a||b|, or |a|² or |b|² outside [`FROM_TO_SQ_RANGE_F64`],
@@ -128,6 +132,8 @@ pub(crate) fn from_to_fast_ref<T: Real>(a: [T; 3], b: [T; 3]) -> Option<[T; 4]> 
 /// range check: zero gives NaN, like the careful path). So q = (c, |a||b| + a·b) needs no
 /// cancellation guard for a·b ≥ −0.99 |a||b|: 1/(1 + cos) ≤ 100 amplifies f64 rounding to
 /// 1e-14, far below f32's. Below that cosine, or for NaN, `None` (the careful path).
+/// Equal lengths (see [`FROM_TO_EQUAL_LEN_F32`]) take the bisector form of
+/// [`from_unit_core_ref`] instead, which needs one square root and fewer operations.
 #[inline(always)]
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))] // x86-64 runs the SSE2 form in simd.rs
 pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
@@ -135,6 +141,11 @@ pub(crate) fn from_to_fast_f32_ref(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]>
     let c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
     let dot = |x: [f64; 3], y: [f64; 3]| (x[0] * y[0] + x[2] * y[2]) + x[1] * y[1];
     let (aa, bb, d) = (dot(a, a), dot(b, b), dot(a, b));
+    let sum = aa + bb;
+    if Real::abs(aa - bb) <= sum * FROM_TO_EQUAL_LEN_F32 {
+        // Zero input gives NaN here too (0/0); infinite input NaN or ±0 components.
+        return from_unit_core_ref(a, b, 0.5 * sum).map(|q| q.map(|x| x as f32));
+    }
     let nn = Real::sqrt(aa * bb);
     if !(d >= nn * FROM_TO_CAREFUL_COS) {
         return None;
@@ -272,7 +283,11 @@ impl<T: Real> Quaternion<T> {
     /// `from.any_orthonormal()`. The common case is q ∝ (a×b, |a||b| + a·b): f32 input is
     /// computed in f64, where that sum loses nothing that f32 would keep; for f64 the scalar
     /// part is written as |a×b|²/(|a||b| − a·b) when a·b < 0 (no cancellation), chosen without
-    /// a branch. Vectors more than about 172° apart take a careful path: the cross product with
+    /// a branch. Vectors of equal length (unit, or scaled alike: squared lengths within 2^-28
+    /// relative in f64, 2^-18 in f32) take the bisector form of
+    /// [`Quaternion::from_unit_vectors`] with (|a|² + |b|²)/2 for |a||b|, which is exact to
+    /// below rounding there and needs one square root instead of two (a predictable branch).
+    /// Vectors more than about 172° apart take a careful path: the cross product with
     /// one rounding (f32 inputs in f64; Dekker products for f64), so near-opposite vectors stay
     /// accurate (within 1e-6 rad in f32 for vectors 1e-7 rad from antiparallel).
     /// Precondition: both non-zero and finite (see [`Quaternion::try_from_to_rotation`]).

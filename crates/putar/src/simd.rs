@@ -62,7 +62,17 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
         let ab = _mm_mul_pd(a01, b01);
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
-        let nn = _mm_sqrt_sd(sq, _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq)));
+        let bb = _mm_unpackhi_pd(sq, sq);
+        let sum = _mm_add_sd(sq, bb);
+        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(sq, bb));
+        if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F32 {
+            let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
+            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
+            return Some(out);
+        }
+        let nn = _mm_sqrt_sd(sq, _mm_mul_sd(sq, bb));
         if !(_mm_cvtsd_f64(d) >= _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS) {
             return None;
         }
@@ -389,7 +399,7 @@ mod from_to_tests {
             state
         };
         let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, 3e38, f32::INFINITY, f32::NAN];
-        let (mut fast, mut careful) = (0, 0);
+        let (mut fast, mut careful, mut equal) = (0, 0, 0);
         for i in 0..300_000 {
             let mut v = || {
                 let r = next();
@@ -407,8 +417,9 @@ mod from_to_tests {
                 0 => b = a.map(|x| -x * 3.0),
                 1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-7 * a[0]],
                 2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
-                // Equal lengths: a permutation with sign changes, exactly opposite, and unit
-                // vectors normalised in f32; then lengths apart by up to 2^-16.
+                // Equal lengths (the bisector branch): a permutation with sign changes, exactly
+                // opposite, unit vectors normalised in f32; then lengths either side of the
+                // 2^-18 tolerance.
                 3 => b = [a[1], -a[2], a[0]],
                 4 => b = a.map(|x| -x),
                 5 => (a, b) = (norm(a), norm(b)),
@@ -423,12 +434,18 @@ mod from_to_tests {
                         (0..4).all(|k| g[k].to_bits() == w[k].to_bits() || (g[k].is_nan() && w[k].is_nan()));
                     assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
                     fast += 1;
+                    let sq = |v: [f32; 3]| v.iter().map(|&x| x as f64 * x as f64).sum::<f64>();
+                    let (aa, bb) = (sq(a), sq(b));
+                    equal += ((aa - bb).abs() <= (aa + bb) * crate::construct::FROM_TO_EQUAL_LEN_F32) as u32;
                 }
                 (None, None) => careful += 1,
                 _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
             }
         }
-        assert!(fast > 100_000 && careful > 40_000, "fast {fast}, careful {careful}");
+        assert!(
+            fast > 100_000 && careful > 40_000 && equal > 40_000 && fast - equal > 40_000,
+            "fast {fast} (equal lengths {equal}), careful {careful}"
+        );
     }
 
     /// The same for the SSE2 f64 kernel, lengths 2^-150 … 2^150 so both range bounds are
