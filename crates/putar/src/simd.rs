@@ -538,11 +538,11 @@ impl SingleOps for f64 {
     }
     #[inline(always)]
     fn inverse_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
-        crate::quat::inverse_in_range_scalar(q)
+        Some(quat_inverse_f64(q))
     }
     #[inline(always)]
     fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
-        crate::quat::normalize_in_range_scalar(q)
+        Some(quat_normalize_f64(q))
     }
     #[inline(always)]
     fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
@@ -582,6 +582,66 @@ impl SingleOps for f64 {
             crate::real::select(x < y, a, b)
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// f64 normalize: the whole operation, hot path inline and rescaling cold path out of line
+// (single-operation kernels for the quat.rs hot paths; separate from the kernels above).
+// ---------------------------------------------------------------------------------------------
+
+/// The whole f64 normalize: the reference `quat::normalize_in_range_scalar` where ‖q‖² is in
+/// range, `normalize_rescaled` elsewhere. Returning the array itself (not an `Option` the
+/// caller matches on) lets the compiler keep the hot result in registers: with the `Option`
+/// it went through two stack copies before the caller's store (measured in the bench loop).
+/// The range test is one unsigned compare of the bits, as for f32.
+#[inline(always)]
+fn quat_normalize_f64(q: [f64; 4]) -> [f64; 4] {
+    let [x, y, z, w] = q;
+    let n2 = x * x + y * y + z * z + w * w;
+    if in_range_f64(n2) {
+        let inv = 1.0 / crate::Real::sqrt(n2);
+        [x * inv, y * inv, z * inv, w * inv]
+    } else {
+        normalize_cold_f64(x, y, z, w).to_array()
+    }
+}
+
+/// The whole f64 inverse, laid out as [`quat_normalize_f64`]: `quat::inverse_in_range_scalar`
+/// (q̄ · (1/‖q‖²)) in range, `inverse_rescaled` elsewhere.
+#[inline(always)]
+fn quat_inverse_f64(q: [f64; 4]) -> [f64; 4] {
+    let [x, y, z, w] = q;
+    let n2 = x * x + y * y + z * z + w * w;
+    if in_range_f64(n2) {
+        let inv = 1.0 / n2;
+        [-x * inv, -y * inv, -z * inv, w * inv]
+    } else {
+        inverse_cold_f64(x, y, z, w).to_array()
+    }
+}
+
+/// As `normalize_cold_f64`.
+#[cold]
+#[inline(never)]
+extern "C" fn inverse_cold_f64(x: f64, y: f64, z: f64, w: f64) -> crate::DQuat {
+    crate::Quaternion::from_xyzw(x, y, z, w).inverse_rescaled()
+}
+
+/// n2 in (TINY_SQUARED, HUGE_SQUARED) = (1e-290, 1e290) for f64: negative and NaN bit
+/// patterns are above 1e290's, so they fail too.
+#[inline(always)]
+fn in_range_f64(n2: f64) -> bool {
+    let (lo, hi) =
+        (<f64 as crate::Real>::TINY_SQUARED.to_bits() + 1, <f64 as crate::Real>::HUGE_SQUARED.to_bits());
+    n2.to_bits().wrapping_sub(lo) < hi - lo
+}
+
+/// The components travel in xmm0–xmm3 (C ABI), so the hot path does not copy its input to
+/// the stack for this rare call.
+#[cold]
+#[inline(never)]
+extern "C" fn normalize_cold_f64(x: f64, y: f64, z: f64, w: f64) -> crate::DQuat {
+    crate::Quaternion::from_xyzw(x, y, z, w).normalize_rescaled()
 }
 
 /// The f64 Hamilton product in two SSE2 registers per quaternion, lo = (x, y), hi = (z, w):
@@ -1141,6 +1201,66 @@ mod tests {
                 assert!(same, "rotate({q:?}, {v:?}): {got:?}, reference {want:?}");
             }
         }
+    }
+
+    /// The f64 normalize and inverse kernels equal the generic reference bit for bit: its hot
+    /// formula where ‖q‖² is in range, the rescaling path elsewhere (zero, subnormal, huge,
+    /// NaN and infinite norms, and norms² just either side of both range bounds).
+    #[test]
+    fn normalize_and_inverse_f64_match_reference_bitwise() {
+        use crate::{DQuat, Real};
+        let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e-150, 3e150, -1e300, f64::INFINITY, f64::NAN];
+        let mut state = 0x243f_6a88_85a3_08d3u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut hot, mut cold) = (0, 0);
+        for i in 0..200_000 {
+            let r = next();
+            let mut q = [0.0f64; 4];
+            for (k, c) in q.iter_mut().enumerate() {
+                let u = ((next() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+                // Magnitudes 2^-160 … 2^160, so ‖q‖² crosses 1e-290 and 1e290.
+                *c = u * f64::from_bits((((r >> (8 * k)) % 321) + 863) << 52);
+            }
+            if i % 7 == 0 {
+                q[(r % 4) as usize] = specials[(r >> 40) as usize % specials.len()];
+            }
+            if i % 11 == 0 {
+                // ‖q‖² within a few ulps of a range bound.
+                let bound = if i % 2 == 0 { f64::TINY_SQUARED } else { f64::HUGE_SQUARED };
+                let t = f64::from_bits(bound.to_bits() + (r % 5) - 2);
+                q = [t.sqrt(), 0.0, 0.0, 0.0];
+            }
+            let quat = DQuat::from_array(q);
+            let want = crate::quat::normalize_in_range_scalar(q)
+                .unwrap_or_else(|| quat.normalize_rescaled().to_array());
+            let got = super::quat_normalize_f64(q);
+            let same = (0..4)
+                .all(|k| got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan()));
+            assert!(same, "normalize({q:?}): {got:?}, reference {want:?}");
+            assert_eq!(
+                quat.normalize().to_array().map(f64::to_bits),
+                got.map(f64::to_bits),
+                "via Quaternion"
+            );
+            let want =
+                crate::quat::inverse_in_range_scalar(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
+            let got = super::quat_inverse_f64(q);
+            let same = (0..4)
+                .all(|k| got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan()));
+            assert!(same, "inverse({q:?}): {got:?}, reference {want:?}");
+            assert_eq!(quat.inverse().to_array().map(f64::to_bits), got.map(f64::to_bits), "via Quaternion");
+            if crate::quat::normalize_in_range_scalar(q).is_some() {
+                hot += 1;
+            } else {
+                cold += 1;
+            }
+        }
+        assert!(hot > 50_000 && cold > 20_000, "hot {hot}, cold {cold}");
     }
 
     /// The f64 SIMD product equals the scalar reference bit for bit, specials included.
