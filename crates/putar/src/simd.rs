@@ -57,14 +57,11 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         );
         let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
         let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
-        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes, and a·b in the same order.
-        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
-        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
-        let ab = _mm_mul_pd(a01, b01);
-        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
-        let bb = _mm_unpackhi_pd(sq, sq);
-        let sum = _mm_add_sd(sq, bb);
-        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(sq, bb));
+        // |a|², |b|² and a·b, each as (x0·y0 + x2·y2) + x1·y1 in the low lane (one shuffle
+        // each: the kernel is bound by the shuffle port).
+        let (aa, bb, d) = (dot3_sd(a01, a2, a01, a2), dot3_sd(b01, b2, b01, b2), dot3_sd(a01, a2, b01, b2));
+        let sum = _mm_add_sd(aa, bb);
+        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(aa, bb));
         if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F32 {
             let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
             let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
@@ -72,7 +69,7 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
             _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
             return Some(out);
         }
-        let nn = _mm_sqrt_sd(sq, _mm_mul_sd(sq, bb));
+        let nn = _mm_sqrt_sd(aa, _mm_mul_sd(aa, bb));
         if !(_mm_cvtsd_f64(d) >= _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS) {
             return None;
         }
@@ -108,13 +105,11 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let b01 = _mm_loadu_pd(b.as_ptr());
         let a2 = _mm_load_sd(&a[2]);
         let b2 = _mm_load_sd(&b[2]);
-        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes.
-        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
-        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
+        // |a|² and |b|² as (x0² + x2²) + x1², in low lanes (one shuffle each).
+        let (aa, bb) = (dot3_sd(a01, a2, a01, a2), dot3_sd(b01, b2, b01, b2));
         let (lo, hi) = crate::construct::FROM_TO_SQ_RANGE_F64;
-        let bb = _mm_unpackhi_pd(sq, sq);
-        let sum = _mm_add_sd(sq, bb);
-        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(sq, bb));
+        let sum = _mm_add_sd(aa, bb);
+        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(aa, bb));
         let mut out = [0.0f64; 4];
         if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F64 {
             // sum > 2·lo && sum < 2·hi as one unsigned compare of the bits: sum is a sum of
@@ -131,6 +126,7 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
             return Some(out);
         }
         // Both squared lengths in range, one packed compare pair (NaN fails both).
+        let sq = _mm_unpacklo_pd(aa, bb);
         let ok = _mm_and_pd(_mm_cmpgt_pd(sq, _mm_set1_pd(lo)), _mm_cmplt_pd(sq, _mm_set1_pd(hi)));
         if _mm_movemask_pd(ok) != 0b11 {
             return None;
@@ -147,7 +143,7 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
         let cc = _mm_mul_pd(cxy, cxy);
         let k2 = _mm_add_sd(_mm_add_sd(cc, _mm_mul_sd(cz, cz)), _mm_unpackhi_pd(cc, cc));
-        let p = _mm_mul_sd(sq, bb);
+        let p = _mm_mul_sd(aa, bb);
         let nn = _mm_sqrt_sd(p, p);
         if _mm_cvtsd_f64(d) < _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS {
             return None;
@@ -165,6 +161,24 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         _mm_storeu_pd(out.as_mut_ptr(), lo);
         _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
         Some(out)
+    }
+}
+
+/// x·y in the low lane for x = (x0, x1) ‖ (x2, ·) and y likewise, summed as
+/// (x0·y0 + x2·y2) + x1·y1 (the order of the from-to references).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn dot3_sd(
+    x01: core::arch::x86_64::__m128d,
+    x2: core::arch::x86_64::__m128d,
+    y01: core::arch::x86_64::__m128d,
+    y2: core::arch::x86_64::__m128d,
+) -> core::arch::x86_64::__m128d {
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        let t = _mm_mul_pd(x01, y01);
+        _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(x2, y2)), _mm_unpackhi_pd(t, t))
     }
 }
 
