@@ -57,12 +57,19 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         );
         let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
         let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
-        // (|a|², |b|²) as (x0² + x2²) + x1² in the two lanes, and a·b in the same order.
-        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
-        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
-        let ab = _mm_mul_pd(a01, b01);
-        let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
-        let nn = _mm_sqrt_sd(sq, _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq)));
+        // |a|², |b|² and a·b, each as (x0·y0 + x2·y2) + x1·y1 in the low lane (one shuffle
+        // each: the kernel is bound by the shuffle port).
+        let (aa, bb, d) = (dot3_sd(a01, a2, a01, a2), dot3_sd(b01, b2, b01, b2), dot3_sd(a01, a2, b01, b2));
+        let sum = _mm_add_sd(aa, bb);
+        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(aa, bb));
+        if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F32 {
+            let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
+            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
+            return Some(out);
+        }
+        let nn = _mm_sqrt_sd(aa, _mm_mul_sd(aa, bb));
         if !(_mm_cvtsd_f64(d) >= _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS) {
             return None;
         }
@@ -98,6 +105,32 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let b01 = _mm_loadu_pd(b.as_ptr());
         let a2 = _mm_load_sd(&a[2]);
         let b2 = _mm_load_sd(&b[2]);
+        // |a|² and |b|² as (x0² + x2²) + x1², in low lanes (one shuffle each).
+        let (aa, bb) = (dot3_sd(a01, a2, a01, a2), dot3_sd(b01, b2, b01, b2));
+        let (lo, hi) = crate::construct::FROM_TO_SQ_RANGE_F64;
+        let sum = _mm_add_sd(aa, bb);
+        let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(aa, bb));
+        let mut out = [0.0f64; 4];
+        if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F64 {
+            // sum > 2·lo && sum < 2·hi as one unsigned compare of the bits: sum is a sum of
+            // squares, so +0, positive or +inf here (NaN failed the comparison above).
+            let bits = _mm_cvtsd_f64(sum).to_bits();
+            let (lo2, hi2) = ((lo + lo).to_bits() + 1, (hi + hi).to_bits());
+            if bits.wrapping_sub(lo2) >= hi2 - lo2 {
+                return None;
+            }
+            let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
+            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
+            _mm_storeu_pd(out.as_mut_ptr(), lo);
+            _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
+            return Some(out);
+        }
+        // Both squared lengths in range, one packed compare pair (NaN fails both).
+        let sq = _mm_unpacklo_pd(aa, bb);
+        let ok = _mm_and_pd(_mm_cmpgt_pd(sq, _mm_set1_pd(lo)), _mm_cmplt_pd(sq, _mm_set1_pd(hi)));
+        if _mm_movemask_pd(ok) != 0b11 {
+            return None;
+        }
         // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
         let cxy = _mm_sub_pd(
             _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
@@ -105,20 +138,12 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         );
         let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
         let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
-        // (|a|², |b|²), a·b and |c|², each as (x0·y0 + x2·y2) + x1·y1.
-        let (x, y, z) = (_mm_unpacklo_pd(a01, b01), _mm_unpackhi_pd(a01, b01), _mm_unpacklo_pd(a2, b2));
-        let sq = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(z, z)), _mm_mul_pd(y, y));
+        // a·b and |c|², each as (x0·y0 + x2·y2) + x1·y1.
         let ab = _mm_mul_pd(a01, b01);
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
         let cc = _mm_mul_pd(cxy, cxy);
         let k2 = _mm_add_sd(_mm_add_sd(cc, _mm_mul_sd(cz, cz)), _mm_unpackhi_pd(cc, cc));
-        // Both squared lengths in range, one packed compare pair (NaN fails both).
-        let (lo, hi) = crate::construct::FROM_TO_SQ_RANGE_F64;
-        let ok = _mm_and_pd(_mm_cmpgt_pd(sq, _mm_set1_pd(lo)), _mm_cmplt_pd(sq, _mm_set1_pd(hi)));
-        if _mm_movemask_pd(ok) != 0b11 {
-            return None;
-        }
-        let p = _mm_mul_sd(sq, _mm_unpackhi_pd(sq, sq));
+        let p = _mm_mul_sd(aa, bb);
         let nn = _mm_sqrt_sd(p, p);
         if _mm_cvtsd_f64(d) < _mm_cvtsd_f64(nn) * crate::construct::FROM_TO_CAREFUL_COS {
             return None;
@@ -133,10 +158,66 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         let inv = _mm_unpacklo_pd(inv, inv);
         let lo = _mm_mul_pd(_mm_mul_pd(cxy, _mm_unpacklo_pd(g, g)), inv);
         let hi = _mm_mul_pd(_mm_unpacklo_pd(_mm_mul_sd(cz, g), h), inv);
-        let mut out = [0.0f64; 4];
         _mm_storeu_pd(out.as_mut_ptr(), lo);
         _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
         Some(out)
+    }
+}
+
+/// x·y in the low lane for x = (x0, x1) ‖ (x2, ·) and y likewise, summed as
+/// (x0·y0 + x2·y2) + x1·y1 (the order of the from-to references).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn dot3_sd(
+    x01: core::arch::x86_64::__m128d,
+    x2: core::arch::x86_64::__m128d,
+    y01: core::arch::x86_64::__m128d,
+    y2: core::arch::x86_64::__m128d,
+) -> core::arch::x86_64::__m128d {
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        let t = _mm_mul_pd(x01, y01);
+        _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(x2, y2)), _mm_unpackhi_pd(t, t))
+    }
+}
+
+/// The bisector form shared by the f64 unit-vector kernel and the equal-length branch of the
+/// f64 from-to kernel (`construct::from_unit_core_ref`): with h = a + b, q = (a×h, |h|²/2) /
+/// √(l·|h|²) for l = |a|² ≈ |b|² (1 for unit input); `None` when |h|² < 2(1 + cos)·l at the
+/// careful cosine, or NaN. Returns (x, y) and (z, w).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn from_unit_core_f64(
+    a01: core::arch::x86_64::__m128d,
+    a2: core::arch::x86_64::__m128d,
+    h01: core::arch::x86_64::__m128d,
+    h2: core::arch::x86_64::__m128d,
+    l: core::arch::x86_64::__m128d,
+) -> Option<[core::arch::x86_64::__m128d; 2]> {
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        // |h|² as (h0² + h2²) + h1².
+        let t = _mm_mul_pd(h01, h01);
+        let hh = _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(h2, h2)), _mm_unpackhi_pd(t, t));
+        if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH * _mm_cvtsd_f64(l)) {
+            return None;
+        }
+        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
+        );
+        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
+        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let lhh = _mm_mul_sd(l, hh);
+        let n = _mm_sqrt_sd(lhh, lhh);
+        let inv = _mm_div_sd(_mm_set_sd(1.0), n);
+        let inv = _mm_unpacklo_pd(inv, inv);
+        let lo = _mm_mul_pd(cxy, inv);
+        let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, _mm_mul_sd(_mm_set_sd(0.5), hh)), inv);
+        Some([lo, hi])
     }
 }
 
@@ -318,7 +399,7 @@ mod from_to_tests {
         let mut state = 0x6a09_e667_f3bc_c909u64;
         let mut next = || xorshift(&mut state);
         let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, 3e38, f32::INFINITY, f32::NAN];
-        let (mut fast, mut careful) = (0, 0);
+        let (mut fast, mut careful, mut equal) = (0, 0, 0);
         for i in 0..300_000 {
             let mut v = || {
                 let r = next();
@@ -327,10 +408,22 @@ mod from_to_tests {
             };
             let a = [v(), v(), v()];
             let mut b = [v(), v(), v()];
-            match i % 6 {
+            let norm = |v: [f32; 3]| {
+                let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                v.map(|x| x / n)
+            };
+            let mut a = a;
+            match i % 8 {
                 0 => b = a.map(|x| -x * 3.0),
                 1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-7 * a[0]],
                 2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
+                // Equal lengths (the bisector branch): a permutation with sign changes, exactly
+                // opposite, unit vectors normalised in f32; then lengths either side of the
+                // 2^-18 tolerance.
+                3 => b = [a[1], -a[2], a[0]],
+                4 => b = a.map(|x| -x),
+                5 => (a, b) = (norm(a), norm(b)),
+                6 => b = [a[1], -a[2], a[0] * (1.0 + (next() % 64) as f32 * 2f32.powi(-22))],
                 _ => {}
             }
             let got = super::from_to_fast_f32(a, b);
@@ -340,12 +433,18 @@ mod from_to_tests {
                     let same = same_bits(g, w);
                     assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
                     fast += 1;
+                    let sq = |v: [f32; 3]| v.iter().map(|&x| x as f64 * x as f64).sum::<f64>();
+                    let (aa, bb) = (sq(a), sq(b));
+                    equal += ((aa - bb).abs() <= (aa + bb) * crate::construct::FROM_TO_EQUAL_LEN_F32) as u32;
                 }
                 (None, None) => careful += 1,
                 _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
             }
         }
-        assert!(fast > 100_000 && careful > 40_000, "fast {fast}, careful {careful}");
+        assert!(
+            fast > 100_000 && careful > 40_000 && equal > 40_000 && fast - equal > 40_000,
+            "fast {fast} (equal lengths {equal}), careful {careful}"
+        );
     }
 
     /// The same for the SSE2 f64 kernel, lengths 2^-150 … 2^150 so both range bounds are
@@ -355,7 +454,7 @@ mod from_to_tests {
         let mut state = 0xbb67_ae85_84ca_a73bu64;
         let mut next = || xorshift(&mut state);
         let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e300, f64::INFINITY, f64::NAN];
-        let (mut fast, mut careful, mut obtuse) = (0, 0, 0);
+        let (mut fast, mut careful, mut obtuse, mut equal) = (0, 0, 0, 0);
         for i in 0..300_000 {
             let mut v = || {
                 let r = next();
@@ -364,10 +463,21 @@ mod from_to_tests {
             };
             let a = [v(), v(), v()];
             let mut b = [v(), v(), v()];
-            match i % 6 {
+            let norm = |v: [f64; 3]| {
+                let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                v.map(|x| x / n)
+            };
+            let mut a = a;
+            match i % 8 {
                 0 => b = a.map(|x| -x * 3.0),
                 1 => b = [a[0] * 2.0, a[1] * 2.0, a[2] * 2.0 + 1e-9 * a[0]],
                 2 => b[(next() % 3) as usize] = specials[(next() % 8) as usize],
+                // Equal lengths (the bisector branch): a permutation with sign changes, exactly
+                // opposite, unit vectors; then lengths either side of the 2^-28 tolerance.
+                3 => b = [a[1], -a[2], a[0]],
+                4 => b = a.map(|x| -x),
+                5 => (a, b) = (norm(a), norm(b)),
+                6 => b = [a[1], -a[2], a[0] * (1.0 + (next() % 64) as f64 * 2f64.powi(-32))],
                 _ => {}
             }
             let got = super::from_to_fast_f64(a, b);
@@ -378,14 +488,17 @@ mod from_to_tests {
                     assert!(same, "{a:?} → {b:?}: SSE2 {g:?}, reference {w:?}");
                     fast += 1;
                     obtuse += (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0) as u32;
+                    let sq = |v: [f64; 3]| v.iter().map(|&x| x * x).sum::<f64>();
+                    let (aa, bb) = (sq(a), sq(b));
+                    equal += ((aa - bb).abs() <= (aa + bb) * crate::construct::FROM_TO_EQUAL_LEN_F64) as u32;
                 }
                 (None, None) => careful += 1,
                 _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
             }
         }
         assert!(
-            fast > 50_000 && careful > 40_000 && obtuse > 20_000,
-            "fast {fast}, careful {careful}, obtuse {obtuse}"
+            fast > 50_000 && careful > 40_000 && obtuse > 20_000 && equal > 30_000 && fast - equal > 30_000,
+            "fast {fast} (equal lengths {equal}), careful {careful}, obtuse {obtuse}"
         );
     }
 }
@@ -418,11 +531,11 @@ impl SingleOps for f64 {
     }
     #[inline(always)]
     fn inverse_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
-        crate::quat::inverse_in_range_scalar(q)
+        Some(quat_inverse_f64(q))
     }
     #[inline(always)]
     fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
-        crate::quat::normalize_in_range_scalar(q)
+        Some(quat_normalize_f64(q))
     }
     #[inline(always)]
     fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
@@ -462,6 +575,66 @@ impl SingleOps for f64 {
             crate::real::select(x < y, a, b)
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// f64 normalize: the whole operation, hot path inline and rescaling cold path out of line
+// (single-operation kernels for the quat.rs hot paths; separate from the kernels above).
+// ---------------------------------------------------------------------------------------------
+
+/// The whole f64 normalize: the reference `quat::normalize_in_range_scalar` where ‖q‖² is in
+/// range, `normalize_rescaled` elsewhere. Returning the array itself (not an `Option` the
+/// caller matches on) lets the compiler keep the hot result in registers: with the `Option`
+/// it went through two stack copies before the caller's store (measured in the bench loop).
+/// The range test is one unsigned compare of the bits, as for f32.
+#[inline(always)]
+fn quat_normalize_f64(q: [f64; 4]) -> [f64; 4] {
+    let [x, y, z, w] = q;
+    let n2 = x * x + y * y + z * z + w * w;
+    if in_range_f64(n2) {
+        let inv = 1.0 / crate::Real::sqrt(n2);
+        [x * inv, y * inv, z * inv, w * inv]
+    } else {
+        normalize_cold_f64(x, y, z, w).to_array()
+    }
+}
+
+/// The whole f64 inverse, laid out as [`quat_normalize_f64`]: `quat::inverse_in_range_scalar`
+/// (q̄ · (1/‖q‖²)) in range, `inverse_rescaled` elsewhere.
+#[inline(always)]
+fn quat_inverse_f64(q: [f64; 4]) -> [f64; 4] {
+    let [x, y, z, w] = q;
+    let n2 = x * x + y * y + z * z + w * w;
+    if in_range_f64(n2) {
+        let inv = 1.0 / n2;
+        [-x * inv, -y * inv, -z * inv, w * inv]
+    } else {
+        inverse_cold_f64(x, y, z, w).to_array()
+    }
+}
+
+/// As `normalize_cold_f64`.
+#[cold]
+#[inline(never)]
+extern "C" fn inverse_cold_f64(x: f64, y: f64, z: f64, w: f64) -> crate::DQuat {
+    crate::Quaternion::from_xyzw(x, y, z, w).inverse_rescaled()
+}
+
+/// n2 in (TINY_SQUARED, HUGE_SQUARED) = (1e-290, 1e290) for f64: negative and NaN bit
+/// patterns are above 1e290's, so they fail too.
+#[inline(always)]
+fn in_range_f64(n2: f64) -> bool {
+    let (lo, hi) =
+        (<f64 as crate::Real>::TINY_SQUARED.to_bits() + 1, <f64 as crate::Real>::HUGE_SQUARED.to_bits());
+    n2.to_bits().wrapping_sub(lo) < hi - lo
+}
+
+/// The components travel in xmm0–xmm3 (C ABI), so the hot path does not copy its input to
+/// the stack for this rare call.
+#[cold]
+#[inline(never)]
+extern "C" fn normalize_cold_f64(x: f64, y: f64, z: f64, w: f64) -> crate::DQuat {
+    crate::Quaternion::from_xyzw(x, y, z, w).normalize_rescaled()
 }
 
 /// The f64 Hamilton product in two SSE2 registers per quaternion, lo = (x, y), hi = (z, w):
@@ -1003,6 +1176,66 @@ mod tests {
             let (got, want) = (<f32 as SingleOps>::rotate(q, v), rotate_scalar(q, v));
             assert!(same_bits(got, want), "rotate({q:?}, {v:?}): {got:?}, reference {want:?}");
         }
+    }
+
+    /// The f64 normalize and inverse kernels equal the generic reference bit for bit: its hot
+    /// formula where ‖q‖² is in range, the rescaling path elsewhere (zero, subnormal, huge,
+    /// NaN and infinite norms, and norms² just either side of both range bounds).
+    #[test]
+    fn normalize_and_inverse_f64_match_reference_bitwise() {
+        use crate::{DQuat, Real};
+        let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e-150, 3e150, -1e300, f64::INFINITY, f64::NAN];
+        let mut state = 0x243f_6a88_85a3_08d3u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut hot, mut cold) = (0, 0);
+        for i in 0..200_000 {
+            let r = next();
+            let mut q = [0.0f64; 4];
+            for (k, c) in q.iter_mut().enumerate() {
+                let u = ((next() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+                // Magnitudes 2^-160 … 2^160, so ‖q‖² crosses 1e-290 and 1e290.
+                *c = u * f64::from_bits((((r >> (8 * k)) % 321) + 863) << 52);
+            }
+            if i % 7 == 0 {
+                q[(r % 4) as usize] = specials[(r >> 40) as usize % specials.len()];
+            }
+            if i % 11 == 0 {
+                // ‖q‖² within a few ulps of a range bound.
+                let bound = if i % 2 == 0 { f64::TINY_SQUARED } else { f64::HUGE_SQUARED };
+                let t = f64::from_bits(bound.to_bits() + (r % 5) - 2);
+                q = [t.sqrt(), 0.0, 0.0, 0.0];
+            }
+            let quat = DQuat::from_array(q);
+            let want = crate::quat::normalize_in_range_scalar(q)
+                .unwrap_or_else(|| quat.normalize_rescaled().to_array());
+            let got = super::quat_normalize_f64(q);
+            let same = (0..4)
+                .all(|k| got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan()));
+            assert!(same, "normalize({q:?}): {got:?}, reference {want:?}");
+            assert_eq!(
+                quat.normalize().to_array().map(f64::to_bits),
+                got.map(f64::to_bits),
+                "via Quaternion"
+            );
+            let want =
+                crate::quat::inverse_in_range_scalar(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
+            let got = super::quat_inverse_f64(q);
+            let same = (0..4)
+                .all(|k| got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan()));
+            assert!(same, "inverse({q:?}): {got:?}, reference {want:?}");
+            assert_eq!(quat.inverse().to_array().map(f64::to_bits), got.map(f64::to_bits), "via Quaternion");
+            if crate::quat::normalize_in_range_scalar(q).is_some() {
+                hot += 1;
+            } else {
+                cold += 1;
+            }
+        }
+        assert!(hot > 50_000 && cold > 20_000, "hot {hot}, cold {cold}");
     }
 
     /// The f64 SIMD product equals the scalar reference bit for bit, specials included.
