@@ -9,27 +9,10 @@ use putar::{Quaternion, Real, Vector3};
 use std::f64::consts::PI;
 
 mod common;
-use common::Rng;
-
-impl Rng {
-    /// Uniform on the unit sphere.
-    fn unit_vec(&mut self) -> Vector3<f64> {
-        let z = 2.0 * self.uniform() - 1.0;
-        let phi = 2.0 * PI * self.uniform();
-        let r = (1.0 - z * z).sqrt();
-        Vector3::new(r * phi.cos(), r * phi.sin(), z)
-    }
-}
+use common::{dop, Rng};
 
 fn is_f32<T: Real>() -> bool {
     core::mem::size_of::<T>() == 4
-}
-
-/// a·b − c·d with one rounding (Kahan's algorithm with fused multiply-adds).
-fn dop(a: f64, b: f64, c: f64, d: f64) -> f64 {
-    let p = c * d;
-    let e = c.mul_add(d, -p);
-    a.mul_add(b, -p) - e
 }
 
 /// The shortest-arc rotation between the directions of the stored a and b, in f64: axis a×b,

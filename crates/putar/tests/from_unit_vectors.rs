@@ -8,7 +8,7 @@ use putar::{Quaternion, Real, Vector3};
 use std::f64::consts::PI;
 
 mod common;
-use common::{axes_and_diagonals, Rng};
+use common::{axes_and_diagonals, dop, Rng};
 
 macro_rules! both {
     ($name:ident, $body:ident) => {
@@ -35,13 +35,6 @@ fn name<T: Real>() -> &'static str {
 /// The unit vector in T nearest to the f64 unit vector v (re-normalised in T).
 fn unit<T: Real>(v: Vector3<f64>) -> Vector3<T> {
     v.cast::<T>().normalize()
-}
-
-/// a·b − c·d with one rounding (Kahan's algorithm with fused multiply-adds).
-fn dop(a: f64, b: f64, c: f64, d: f64) -> f64 {
-    let p = c * d;
-    let e = c.mul_add(d, -p);
-    a.mul_add(b, -p) - e
 }
 
 /// The shortest-arc rotation between the directions of a and b (T values, computed in f64

@@ -83,3 +83,10 @@ pub fn axes_and_diagonals<T: Real>() -> Vec<Vector3<T>> {
     }
     out
 }
+
+/// a·b − c·d with one rounding (Kahan's algorithm with fused multiply-adds).
+pub fn dop(a: f64, b: f64, c: f64, d: f64) -> f64 {
+    let p = c * d;
+    let e = c.mul_add(d, -p);
+    a.mul_add(b, -p) - e
+}
