@@ -90,6 +90,29 @@ ops!(
     -0.0f64
 );
 
+/// One integer unpack (`vpunpck*`) of two registers of f32 bits. Inline assembly, because the
+/// compiler rewrites the intrinsics into the floating-point unpacks (same bits): on Intel cores
+/// from Ice Lake on the integer forms issue on two ports and the floating-point ones on one,
+/// and the quaternion kernels are bound by their shuffles.
+macro_rules! int_unpack {
+    ($ins:literal, $a:expr, $b:expr) => {{
+        let (a, b): (__m256, __m256) = ($a, $b);
+        let out: __m256;
+        // SAFETY: a register-only AVX2 instruction (no memory, stack or flags); AVX2 per the
+        // module invariant.
+        unsafe {
+            core::arch::asm!(
+                concat!($ins, " {o}, {a}, {b}"),
+                o = lateout(ymm_reg) out,
+                a = in(ymm_reg) a,
+                b = in(ymm_reg) b,
+                options(pure, nomem, nostack, preserves_flags),
+            )
+        };
+        out
+    }};
+}
+
 /// 4×4 transpose within each 128-bit half (its own inverse).
 #[inline(always)]
 fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
@@ -105,6 +128,31 @@ fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
             _mm256_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t2, t3),
         ]
     })
+}
+
+/// As `transpose4` with the integer unpacks, for the throughput-bound `*_quat_any` paths
+/// (`mul_pairs` at 1,024 f32: ≈ 1.1 → 0.7 ns per element). `load_quat` and the rest keep the
+/// floating-point unpacks: for `rotate_each` the integer form looked slower (within the noise
+/// of the measuring machine; the integer/float domain crossing adds latency), not yet settled.
+#[inline(always)]
+fn transpose4_int(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
+    avx!(transpose4_int_avx2(r0, r1, r2, r3))
+}
+
+/// `transpose4_int` proper (the assembly operands need the target feature on the function).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn transpose4_int_avx2(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
+    let t0 = int_unpack!("vpunpckldq", r0, r1);
+    let t1 = int_unpack!("vpunpckldq", r2, r3);
+    let t2 = int_unpack!("vpunpckhdq", r0, r1);
+    let t3 = int_unpack!("vpunpckhdq", r2, r3);
+    [
+        int_unpack!("vpunpcklqdq", t0, t1),
+        int_unpack!("vpunpckhqdq", t0, t1),
+        int_unpack!("vpunpcklqdq", t2, t3),
+        int_unpack!("vpunpckhqdq", t2, t3),
+    ]
 }
 
 impl Lanes for F32x8 {
@@ -329,12 +377,12 @@ impl Lanes for F32x8 {
         // so after the in-lane transpose the low halves hold quaternions 0, 2, 4, 6 and the
         // high halves 1, 3, 5, 7 (whole 256-bit loads, no inserts). AVX per the invariant.
         let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu_ps(p.add(8 * k))) };
-        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+        transpose4_int(r[0], r[1], r[2], r[3]).map(F32x8)
     }
     #[inline(always)]
     fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
         assert!(out.len() >= 8);
-        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let rows = transpose4_int(r[0].0, r[1].0, r[2].0, r[3].0);
         let p = out.as_mut_ptr() as *mut f32;
         // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); row k is quaternions 2k,
         // 2k+1 (the order of `load_quat_any`). AVX per the invariant.
@@ -349,7 +397,7 @@ impl Lanes for F32x8 {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
         assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let rows = transpose4_int(r[0].0, r[1].0, r[2].0, r[3].0);
         // SAFETY: 32 f32 in bounds (asserted); row k (quaternions 2k, 2k+1) goes whole to the
         // 32-byte aligned f32 8k. AVX per the invariant.
         unsafe {
