@@ -7,7 +7,7 @@
 //! `is_x86_feature_detected!("avx2")` and `("fma")` returned true.
 #![allow(unsafe_code)]
 
-use super::lanes::Lanes;
+use super::lanes::{each, Lanes};
 use super::sse2::{deinterleave3_body, interleave3_body, mat3_chunks_body, sh};
 use crate::{Matrix3, Quaternion, Vector3};
 use core::arch::x86_64::*;
@@ -238,7 +238,8 @@ impl Lanes for F32x8 {
             let a = _mm256_loadu2_m128(p.add(12), p);
             let b = _mm256_loadu2_m128(p.add(16), p.add(4));
             let c = _mm256_loadu2_m128(p.add(20), p.add(8));
-            deinterleave3_body!(_mm256_shuffle_ps, a, b, c).map(F32x8)
+            let [x, y, z] = deinterleave3_body!(_mm256_shuffle_ps, a, b, c);
+            [F32x8(x), F32x8(y), F32x8(z)]
         }
     }
     #[inline(always)]
@@ -308,7 +309,7 @@ impl Lanes for F32x8 {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
         assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
+        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
         // Chunk h's low half goes to f32 4h, its high half to 36 + 4h: paired into whole
         // 32-byte stores (f32 8j..8j+8), the middle one straddling the two halves.
         let s = avx!([
@@ -354,8 +355,9 @@ impl Lanes for F32x8 {
         let p = q.as_ptr() as *const f32;
         // SAFETY: 8 repr(C) quaternions are 32 contiguous f32 in bounds (asserted); row k holds
         // quaternion k (low half) and k + 4 (high half). AVX per the invariant.
-        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(4 * k + 16), p.add(4 * k))) };
-        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+        let r = unsafe { each!(k in [0, 1, 2, 3] => _mm256_loadu2_m128(p.add(4 * k + 16), p.add(4 * k))) };
+        let t = transpose4(r[0], r[1], r[2], r[3]);
+        each!(k in [0, 1, 2, 3] => F32x8(t[k]))
     }
     #[inline(always)]
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
@@ -376,8 +378,9 @@ impl Lanes for F32x8 {
         // SAFETY: 32 contiguous f32 in bounds (asserted); row k holds quaternions 2k and 2k+1,
         // so after the in-lane transpose the low halves hold quaternions 0, 2, 4, 6 and the
         // high halves 1, 3, 5, 7 (whole 256-bit loads, no inserts). AVX per the invariant.
-        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu_ps(p.add(8 * k))) };
-        transpose4_int(r[0], r[1], r[2], r[3]).map(F32x8)
+        let r = unsafe { each!(k in [0, 1, 2, 3] => _mm256_loadu_ps(p.add(8 * k))) };
+        let t = transpose4_int(r[0], r[1], r[2], r[3]);
+        each!(k in [0, 1, 2, 3] => F32x8(t[k]))
     }
     #[inline(always)]
     fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
@@ -412,14 +415,14 @@ impl Lanes for F32x8 {
         let p = q.as_ptr() as *const f32;
         // SAFETY: 32 contiguous f32 in bounds (asserted); register k holds quaternions 2k
         // (low half) and 2k+1 (high half) as stored. AVX per the invariant.
-        unsafe { [0, 1, 2, 3].map(|k| F32x8(_mm256_loadu_ps(p.add(8 * k)))) }
+        unsafe { each!(k in [0, 1, 2, 3] => F32x8(_mm256_loadu_ps(p.add(8 * k)))) }
     }
     #[inline(always)]
     fn raw_dot(a: [Self; 4], b: [Self; 4]) -> Self {
         // Three horizontal adds leave the dot of quaternion 2k in lane k of the low half and
         // of 2k+1 in lane k of the high half: 9 operations instead of two transposes.
         avx!({
-            let p: [__m256; 4] = core::array::from_fn(|k| _mm256_mul_ps(a[k].0, b[k].0));
+            let p = each!(k in [0, 1, 2, 3] => _mm256_mul_ps(a[k].0, b[k].0));
             F32x8(_mm256_hadd_ps(_mm256_hadd_ps(p[0], p[1]), _mm256_hadd_ps(p[2], p[3])))
         })
     }
@@ -434,7 +437,7 @@ impl Lanes for F32x8 {
                 (_mm256_permute_ps::<0xAA>(wa), _mm256_permute_ps::<0xAA>(wb)),
                 (_mm256_permute_ps::<0xFF>(wa), _mm256_permute_ps::<0xFF>(wb)),
             ];
-            core::array::from_fn(|k| F32x8(_mm256_fmadd_ps(a[k].0, w[k].0, _mm256_mul_ps(b[k].0, w[k].1))))
+            each!(k in [0, 1, 2, 3] => F32x8(_mm256_fmadd_ps(a[k].0, w[k].0, _mm256_mul_ps(b[k].0, w[k].1))))
         })
     }
     #[inline(always)]
@@ -469,22 +472,24 @@ impl Lanes for F32x8 {
         // SAFETY: matrix k spans f32 9k..9k+9, k < 8, all in bounds (asserted); each 4-wide
         // load stays inside one matrix. AVX per the invariant.
         let (lo, hi, c) = unsafe {
-            let lo = [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(9 * (k + 4)), p.add(9 * k)));
-            let hi = [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4)));
-            let l = |k: usize| *p.add(9 * k + 8);
-            let c = _mm256_set_ps(l(7), l(6), l(5), l(4), l(3), l(2), l(1), l(0));
+            let lo = each!(k in [0, 1, 2, 3] => _mm256_loadu2_m128(p.add(9 * (k + 4)), p.add(9 * k)));
+            let hi = each!(k in [0, 1, 2, 3] => _mm256_loadu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4)));
+            let l = each!(k in [0, 1, 2, 3, 4, 5, 6, 7] => *p.add(9 * k + 8));
+            let c = _mm256_set_ps(l[7], l[6], l[5], l[4], l[3], l[2], l[1], l[0]);
             (lo, hi, c)
         };
         let a = transpose4(lo[0], lo[1], lo[2], lo[3]);
         let b = transpose4(hi[0], hi[1], hi[2], hi[3]);
-        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c].map(F32x8)
+        let r = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c];
+        each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => F32x8(r[k]))
     }
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 8);
         // Low halves hold matrices 0–3 (f32 0..36), high halves matrices 4–7 (f32 36..72),
         // so chunk h goes to 4h and 36 + 4h: in-lane shuffles only.
-        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
+        let chunks =
+            avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
         let p = out.as_mut_ptr() as *mut f32;
         // SAFETY: 8 repr(C) matrices are 72 contiguous f32 of the exclusive slice (asserted);
         // the writes cover 4h..4h+4 and 36+4h..40+4h, h < 9. AVX per the invariant.
@@ -644,13 +649,13 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
         assert!(m.len() >= 4);
-        let e = [0, 1, 2, 3].map(|k| m[k].to_cols_flat());
-        core::array::from_fn(|k| F64x4(avx!(_mm256_set_pd(e[3][k], e[2][k], e[1][k], e[0][k]))))
+        let e = each!(k in [0, 1, 2, 3] => m[k].to_cols_flat());
+        each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => F64x4(avx!(_mm256_set_pd(e[3][k], e[2][k], e[1][k], e[0][k]))))
     }
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 4);
-        let r = r.map(|x| x.0);
+        let r = each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0);
         // Low halves hold matrices 0–1 (f64 0..18), high halves matrices 2–3 (f64 18..36).
         // Pair h (f64 2h, 2h+1) of the first two matrices is entries (c, c+1) of matrix 0 or 1
         // (one unpack), or (8, 0) across the boundary: one in-lane shuffle per pair.

@@ -9,6 +9,21 @@
 use super::scalar;
 use crate::{Matrix3, Quaternion, Real, Vector3};
 
+/// `[e(k₀), e(k₁), …]` written out element by element, `k` a `usize` literal in each: for the
+/// register arrays of the kernels instead of array `map` / `from_fn`. Those take a closure and
+/// LLVM may leave the call out of line, and then it is compiled without the entry point's
+/// target features (a call per group, registers through memory: batch `to_mat3` ran 2–3×
+/// slower after an unrelated change tipped that inlining decision).
+macro_rules! each {
+    ($k:ident in [$($i:literal),* $(,)?] => $e:expr) => {
+        [$({
+            let $k: usize = $i;
+            $e
+        }),*]
+    };
+}
+pub(crate) use each;
+
 // The Euler kernels live in `euler.rs`; re-exported for the backends' kernel tables.
 pub(crate) use super::euler::euler_to_quats;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -260,7 +275,7 @@ pub(crate) trait Lanes:
     /// layout.
     #[inline(always)]
     fn raw_combine(a: [Self; 4], wa: Self, b: [Self; 4], wb: Self) -> [Self; 4] {
-        core::array::from_fn(|k| a[k].mul_add(wa, b[k] * wb))
+        each!(k in [0, 1, 2, 3] => a[k].mul_add(wa, b[k] * wb))
     }
     /// Stores a group in the raw layout.
     #[inline(always)]
@@ -654,9 +669,8 @@ fn sinc_half_pi<L: Lanes>(z: L) -> L {
     if c.len() == 4 {
         // Estrin's scheme: the chain is 3 operations deep instead of 5 (slerp's lanes wait on
         // latency more than on issue).
-        let k = |i: usize| L::splat(c[i]);
-        let hi = z.mul_add(k(0), k(1));
-        let lo = z.mul_add(k(2), k(3));
+        let hi = z.mul_add(L::splat(c[0]), L::splat(c[1]));
+        let lo = z.mul_add(L::splat(c[2]), L::splat(c[3]));
         z.mul_add((z * z).mul_add(hi, lo), one)
     } else {
         z.mul_add(horner(z, c), one)
@@ -719,13 +733,23 @@ fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     Some([l[0] * inv, l[1] * inv, l[2] * inv, l[3] * inv])
 }
 
+/// Each of `N` f64 constants in a register (a loop, not a closure: see `each!`).
+#[inline(always)]
+fn splat_all<L: Lanes, const N: usize>(c: [f64; N]) -> [L; N] {
+    let mut r = [L::splat(L::S::ZERO); N];
+    for i in 0..N {
+        r[i] = L::splat(L::S::from_f64(c[i]));
+    }
+    r
+}
+
 /// The weight of `Quaternion::slerp_fast` (interp.rs), lane by lane, with its coefficients.
 #[inline(always)]
 fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
-    let q = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_Q[i]));
+    let q = splat_all::<L, 3>(crate::interp::FAST_Q);
     let z = t * t * theta2;
     let z2 = z * z;
-    t * z2.mul_add(z.mul_add(q(2), q(1)), z.mul_add(q(0), L::splat(L::S::ONE)))
+    t * z2.mul_add(z.mul_add(q[2], q[1]), z.mul_add(q[0], L::splat(L::S::ONE)))
 }
 
 /// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
@@ -733,12 +757,12 @@ fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
 #[inline(always)]
 fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     let one = L::splat(L::S::ONE);
-    let h = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_H[i]));
+    let h = splat_all::<L, 6>(crate::interp::FAST_H);
     let d = dot4(a, b);
     let x = d.abs();
     let x2 = x * x;
     let x4 = x2 * x2;
-    let theta2 = x4.mul_add(x.mul_add(h(5), h(4)), x2.mul_add(x.mul_add(h(3), h(2)), x.mul_add(h(1), h(0))));
+    let theta2 = x4.mul_add(x.mul_add(h[5], h[4]), x2.mul_add(x.mul_add(h[3], h[2]), x.mul_add(h[1], h[0])));
     let wa = fast_weight(one - t, theta2);
     let wb = fast_weight(t, theta2);
     // copysign(weight, d)
@@ -988,18 +1012,26 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
         let zero = L::splat(L::S::ZERO);
         let (s01, d01) = (m00 + m11, m00 - m11);
         let (c_xy, c_x, c_z) = (m22.lt(zero), m11.lt(m00), s01.lt(zero));
-        let pick = |x: L, y: L, z: L, w: L| L::select(c_xy, L::select(c_x, x, y), L::select(c_z, z, w));
+        // A nested fn rather than a closure (see `each!`).
+        #[inline(always)]
+        fn pick<L: Lanes>(c: (L, L, L), x: L, y: L, z: L, w: L) -> L {
+            L::select(c.0, L::select(c.1, x, y), L::select(c.2, z, w))
+        }
+        let c = (c_xy, c_x, c_z);
         let (one_m22, one_p22) = (one - m22, one + m22);
-        let t = pick(one_m22 + d01, one_m22 - d01, one_p22 - s01, one_p22 + s01);
+        let t = pick(c, one_m22 + d01, one_m22 - d01, one_p22 - s01, one_p22 + s01);
         let s = half / t.sqrt();
         let h = t * s;
         let a = (m21 - m12) * s;
         let b = (m02 - m20) * s;
-        let c = (m10 - m01) * s;
+        let cz = (m10 - m01) * s;
         let d = (m01 + m10) * s;
         let e = (m02 + m20) * s;
         let f = (m12 + m21) * s;
-        L::store_quat([pick(h, d, e, a), pick(d, h, f, b), pick(e, f, h, c), pick(a, b, c, h)], o);
+        L::store_quat(
+            [pick(c, h, d, e, a), pick(c, d, h, f, b), pick(c, e, f, h, cz), pick(c, a, b, cz, h)],
+            o,
+        );
     }
     scalar::from_mat3(cm.remainder(), co.into_remainder());
 }

@@ -5,7 +5,7 @@
 //! block says why it is in bounds.
 #![allow(unsafe_code)]
 
-use super::lanes::Lanes;
+use super::lanes::{each, Lanes};
 use crate::{Matrix3, Quaternion, Vector3};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -228,7 +228,8 @@ impl Lanes for F32x4 {
         assert!(out.len() >= 4);
         let p = out.as_mut_ptr() as *mut f32;
         assert!(p as usize % 16 == 0, "streaming stores need a 16-byte aligned start");
-        let chunks = sse!(mat3_chunks_body!(_mm_shuffle_ps, r.map(|x| x.0)));
+        let chunks =
+            sse!(mat3_chunks_body!(_mm_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
         // SAFETY: 36 f32 in bounds of the exclusive slice (asserted); each chunk goes to a
         // 16-byte aligned address (start asserted, offsets multiples of 4 f32).
         unsafe {
@@ -262,7 +263,8 @@ impl Lanes for F32x4 {
         let r = unsafe {
             [_mm_loadu_ps(p), _mm_loadu_ps(p.add(4)), _mm_loadu_ps(p.add(8)), _mm_loadu_ps(p.add(12))]
         };
-        transpose4(r[0], r[1], r[2], r[3]).map(F32x4)
+        let t = transpose4(r[0], r[1], r[2], r[3]);
+        each!(k in [0, 1, 2, 3] => F32x4(t[k]))
     }
     #[inline(always)]
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
@@ -283,20 +285,22 @@ impl Lanes for F32x4 {
         // SAFETY: Matrix3<f32> is repr(C) of nine f32; matrix k spans f32 9k..9k+9, k < 4, all
         // in bounds (asserted). Each load reads 4 f32 inside one matrix.
         let (lo, hi, last) = unsafe {
-            let lo = [0, 1, 2, 3].map(|k| _mm_loadu_ps(p.add(9 * k)));
-            let hi = [0, 1, 2, 3].map(|k| _mm_loadu_ps(p.add(9 * k + 4)));
-            let last = [0, 1, 2, 3].map(|k| *p.add(9 * k + 8));
+            let lo = each!(k in [0, 1, 2, 3] => _mm_loadu_ps(p.add(9 * k)));
+            let hi = each!(k in [0, 1, 2, 3] => _mm_loadu_ps(p.add(9 * k + 4)));
+            let last = each!(k in [0, 1, 2, 3] => *p.add(9 * k + 8));
             (lo, hi, last)
         };
         let a = transpose4(lo[0], lo[1], lo[2], lo[3]);
         let b = transpose4(hi[0], hi[1], hi[2], hi[3]);
         let c = sse!(_mm_set_ps(last[3], last[2], last[1], last[0]));
-        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c].map(F32x4)
+        let r = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c];
+        each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => F32x4(r[k]))
     }
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 4);
-        let chunks = sse!(mat3_chunks_body!(_mm_shuffle_ps, r.map(|x| x.0)));
+        let chunks =
+            sse!(mat3_chunks_body!(_mm_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
         let p = out.as_mut_ptr() as *mut f32;
         // SAFETY: 4 repr(C) matrices are 36 contiguous f32 of the exclusive slice (asserted);
         // chunk h covers f32 4h..4h+4, h < 9.
@@ -502,12 +506,12 @@ impl Lanes for F64x2 {
         assert!(m.len() >= 2);
         let a = m[0].to_cols_flat();
         let b = m[1].to_cols_flat();
-        core::array::from_fn(|k| F64x2(sse!(_mm_set_pd(b[k], a[k]))))
+        each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => F64x2(sse!(_mm_set_pd(b[k], a[k]))))
     }
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 2);
-        let r = r.map(|x| x.0);
+        let r = each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0);
         // Pair h (f64 2h, 2h+1) of the two matrices is entries (c, c+1) of matrix 0 or 1 (one
         // unpack), or (8, 0) across the boundary.
         let pairs = sse!([
