@@ -488,16 +488,11 @@ impl Lanes for F32x8 {
         assert!(out.len() >= 8);
         // Low halves hold matrices 0–3 (f32 0..36), high halves matrices 4–7 (f32 36..72),
         // so chunk h goes to 4h and 36 + 4h: in-lane shuffles only.
-        let chunks =
-            avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
-        let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: 8 repr(C) matrices are 72 contiguous f32 of the exclusive slice (asserted);
-        // the writes cover 4h..4h+4 and 36+4h..40+4h, h < 9. AVX per the invariant.
-        unsafe {
-            for (h, c) in chunks.iter().enumerate() {
-                _mm256_storeu2_m128(p.add(36 + 4 * h), p.add(4 * h), *c);
-            }
-        }
+        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
+        let c = avx!(each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => _mm256_castps_pd(c[k])));
+        // SAFETY: 8 repr(C) matrices are 72 contiguous f32 (288 bytes) of the exclusive slice
+        // (asserted); chunk h goes to f32 4h and 36 + 4h, i.e. bytes 16h and 144 + 16h.
+        unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, c) }
     }
 }
 
@@ -670,14 +665,58 @@ impl Lanes for F64x4 {
             _mm256_unpackhi_pd(r[5], r[6]),
             _mm256_unpackhi_pd(r[7], r[8]),
         ]);
-        let p = out.as_mut_ptr() as *mut f64;
-        // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted);
-        // the writes cover 2h..2h+2 and 18+2h..20+2h, h < 9. AVX per the invariant.
-        unsafe {
-            for (h, x) in pairs.iter().enumerate() {
-                _mm256_storeu2_m128d(p.add(18 + 2 * h), p.add(2 * h), *x);
-            }
-        }
+        // Pair h's low half goes to f64 2h, its high half to f64 18 + 2h.
+        // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted).
+        unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, pairs) }
+    }
+}
+
+/// Stores the low half of `c[h]` at byte `p + 16h` and its high half at `p + 144 + 16h`,
+/// h < 9 (the `store_mat3` layout of both precisions), as 18 separate 16-byte stores.
+/// Assembly because the compiler pairs neighbouring halves into 32-byte stores, each with a
+/// cross-lane shuffle (`vinsertf128`, `vperm2f128`) on the one port that also does every
+/// other shuffle, while a 16-byte store of a high half (`vextractf128` to memory) needs no
+/// shuffle. f64 `to_mat3` at 1,024 elements is bound by writing its 72 KiB (as long as a
+/// plain fill of them): 2.06 → 1.87 ns per element with this (same-process A/B); f32 ≈ 3%.
+///
+/// # Safety
+/// `p .. p + 288` must be valid for writes (any alignment); AVX (module invariant).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn store_halves_18(p: *mut u8, c: [__m256d; 9]) {
+    // SAFETY: the caller's contract: 288 writable bytes at p; register-only otherwise.
+    unsafe {
+        core::arch::asm!(
+            "vmovupd [{p}], {c0:x}",
+            "vmovupd [{p} + 16], {c1:x}",
+            "vmovupd [{p} + 32], {c2:x}",
+            "vmovupd [{p} + 48], {c3:x}",
+            "vmovupd [{p} + 64], {c4:x}",
+            "vmovupd [{p} + 80], {c5:x}",
+            "vmovupd [{p} + 96], {c6:x}",
+            "vmovupd [{p} + 112], {c7:x}",
+            "vmovupd [{p} + 128], {c8:x}",
+            "vextractf128 [{p} + 144], {c0}, 1",
+            "vextractf128 [{p} + 160], {c1}, 1",
+            "vextractf128 [{p} + 176], {c2}, 1",
+            "vextractf128 [{p} + 192], {c3}, 1",
+            "vextractf128 [{p} + 208], {c4}, 1",
+            "vextractf128 [{p} + 224], {c5}, 1",
+            "vextractf128 [{p} + 240], {c6}, 1",
+            "vextractf128 [{p} + 256], {c7}, 1",
+            "vextractf128 [{p} + 272], {c8}, 1",
+            p = in(reg) p,
+            c0 = in(ymm_reg) c[0],
+            c1 = in(ymm_reg) c[1],
+            c2 = in(ymm_reg) c[2],
+            c3 = in(ymm_reg) c[3],
+            c4 = in(ymm_reg) c[4],
+            c5 = in(ymm_reg) c[5],
+            c6 = in(ymm_reg) c[6],
+            c7 = in(ymm_reg) c[7],
+            c8 = in(ymm_reg) c[8],
+            options(nostack, preserves_flags),
+        )
     }
 }
 
