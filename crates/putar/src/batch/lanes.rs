@@ -752,13 +752,12 @@ fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
     t * z2.mul_add(z.mul_add(q[2], q[1]), z.mul_add(q[0], L::splat(L::S::ONE)))
 }
 
-/// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
-/// lane by lane, θ² as `interp::fast_theta2`.
+/// The weights of `Quaternion::slerp_fast` per lane from the dot products `d`: a's, b's with
+/// the sign of `d`, and 1/|wa a + wb b| (θ² as `interp::fast_theta2`).
 #[inline(always)]
-fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+fn slerp_fast_weights<L: Lanes>(d: L, t: L) -> (L, L, L) {
     let one = L::splat(L::S::ONE);
     let h = splat_all::<L, 6>(crate::interp::FAST_H);
-    let d = dot4(a, b);
     let x = d.abs();
     let x2 = x * x;
     let x4 = x2 * x2;
@@ -768,7 +767,14 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     // copysign(weight, d)
     let wbs = wb.abs().or(d.and(L::sign_bit()));
     let n2 = wa.mul_add(wa, wb.mul_add(wb, (wa * wb) * (x + x)));
-    let inv = one / n2.sqrt();
+    (wa, wbs, one / n2.sqrt())
+}
+
+/// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
+/// lane by lane.
+#[inline(always)]
+fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+    let (wa, wbs, inv) = slerp_fast_weights(dot4(a, b), t);
     let q = [
         a[0].mul_add(wa, b[0] * wbs),
         a[1].mul_add(wa, b[1] * wbs),
@@ -776,6 +782,16 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
         a[3].mul_add(wa, b[3] * wbs),
     ];
     Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
+}
+
+/// `slerp_fast_lanes` at one t in the raw layout: only the dot products and the weights are
+/// per lane, so the normalisation folds into the weights and no transpose is needed (as
+/// `slerp_inner_lanes`; the transposes were most of the fast kernel's cost, which left it
+/// slower than the exact one). A few ulp from the scalar path (the division is a product).
+#[inline(always)]
+fn slerp_fast_raw<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> [L; 4] {
+    let (wa, wbs, inv) = slerp_fast_weights(L::raw_dot(a, b), t);
+    L::raw_combine(a, wa * inv, b, wbs * inv)
 }
 
 type Q<L> = Quaternion<<L as Lanes>::S>;
@@ -826,9 +842,10 @@ impl<L: Lanes> OneT<L> for Nlerp<L> {
 #[derive(Clone, Copy)]
 struct SlerpFast<L>(L);
 impl<L: Lanes> OneT<L> for SlerpFast<L> {
+    const RAW: bool = true;
     #[inline(always)]
     fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
-        slerp_fast_lanes(a, b, self.0)
+        Some(slerp_fast_raw(a, b, self.0))
     }
 }
 
