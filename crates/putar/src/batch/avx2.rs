@@ -245,14 +245,11 @@ impl Lanes for F32x8 {
     #[inline(always)]
     fn store_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
         assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            let [a, b, c] = interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0);
-            _mm256_storeu2_m128(p.add(12), p, a);
-            _mm256_storeu2_m128(p.add(16), p.add(4), b);
-            _mm256_storeu2_m128(p.add(20), p.add(8), c);
-        }
+        let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
+        let c = avx!([_mm256_castps_pd(a), _mm256_castps_pd(b), _mm256_castps_pd(c)]);
+        // SAFETY: 24 f32 (96 bytes) in bounds of the exclusive slice (asserted); register k's
+        // halves go to f32 4k and 12 + 4k.
+        unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn has_stream() -> bool {
@@ -363,13 +360,10 @@ impl Lanes for F32x8 {
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
         assert!(out.len() >= 8);
         let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            for (k, row) in rows.iter().enumerate() {
-                _mm256_storeu2_m128(p.add(4 * k + 16), p.add(4 * k), *row);
-            }
-        }
+        let c = avx!(each!(k in [0, 1, 2, 3] => _mm256_castps_pd(rows[k])));
+        // SAFETY: 32 f32 (128 bytes) in bounds of the exclusive slice (asserted); row k's
+        // halves go to f32 4k and 16 + 4k.
+        unsafe { store_halves_8(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn load_quat_any(q: &[Quaternion<f32>]) -> [Self; 4] {
@@ -601,13 +595,14 @@ impl Lanes for F64x4 {
     fn store_vec3(r: [Self; 3], out: &mut [Vector3<f64>]) {
         assert!(out.len() >= 4);
         let [x, y, z] = [r[0].0, r[1].0, r[2].0];
-        let p = out.as_mut_ptr() as *mut f64;
-        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            _mm256_storeu2_m128d(p.add(6), p, _mm256_shuffle_pd::<0b0000>(x, y));
-            _mm256_storeu2_m128d(p.add(8), p.add(2), _mm256_shuffle_pd::<0b1010>(z, x));
-            _mm256_storeu2_m128d(p.add(10), p.add(4), _mm256_shuffle_pd::<0b1111>(y, z));
-        }
+        let c = avx!([
+            _mm256_shuffle_pd::<0b0000>(x, y),
+            _mm256_shuffle_pd::<0b1010>(z, x),
+            _mm256_shuffle_pd::<0b1111>(y, z)
+        ]);
+        // SAFETY: 12 f64 (96 bytes) in bounds of the exclusive slice (asserted); c[k]'s halves
+        // go to f64 2k and 6 + 2k.
+        unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
@@ -632,14 +627,15 @@ impl Lanes for F64x4 {
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
         assert!(out.len() >= 4);
         let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
-        let p = out.as_mut_ptr() as *mut f64;
-        // SAFETY: 16 f64 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            _mm256_storeu2_m128d(p.add(8), p, _mm256_unpacklo_pd(x, y));
-            _mm256_storeu2_m128d(p.add(10), p.add(2), _mm256_unpacklo_pd(z, w));
-            _mm256_storeu2_m128d(p.add(12), p.add(4), _mm256_unpackhi_pd(x, y));
-            _mm256_storeu2_m128d(p.add(14), p.add(6), _mm256_unpackhi_pd(z, w));
-        }
+        let c = avx!([
+            _mm256_unpacklo_pd(x, y),
+            _mm256_unpacklo_pd(z, w),
+            _mm256_unpackhi_pd(x, y),
+            _mm256_unpackhi_pd(z, w),
+        ]);
+        // SAFETY: 16 f64 (128 bytes) in bounds of the exclusive slice (asserted); c[k]'s
+        // halves go to f64 2k and 8 + 2k.
+        unsafe { store_halves_8(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
@@ -671,53 +667,40 @@ impl Lanes for F64x4 {
     }
 }
 
-/// Stores the low half of `c[h]` at byte `p + 16h` and its high half at `p + 144 + 16h`,
-/// h < 9 (the `store_mat3` layout of both precisions), as 18 separate 16-byte stores.
-/// Assembly because the compiler pairs neighbouring halves into 32-byte stores, each with a
-/// cross-lane shuffle (`vinsertf128`, `vperm2f128`) on the one port that also does every
-/// other shuffle, while a 16-byte store of a high half (`vextractf128` to memory) needs no
-/// shuffle. f64 `to_mat3` at 1,024 elements is bound by writing its 72 KiB (as long as a
-/// plain fill of them): 2.06 → 1.87 ns per element with this (same-process A/B); f32 ≈ 3%.
-///
-/// # Safety
-/// `p .. p + 288` must be valid for writes (any alignment); AVX (module invariant).
-#[inline]
-#[target_feature(enable = "avx2")]
-unsafe fn store_halves_18(p: *mut u8, c: [__m256d; 9]) {
-    // SAFETY: the caller's contract: 288 writable bytes at p; register-only otherwise.
-    unsafe {
-        core::arch::asm!(
-            "vmovupd [{p}], {c0:x}",
-            "vmovupd [{p} + 16], {c1:x}",
-            "vmovupd [{p} + 32], {c2:x}",
-            "vmovupd [{p} + 48], {c3:x}",
-            "vmovupd [{p} + 64], {c4:x}",
-            "vmovupd [{p} + 80], {c5:x}",
-            "vmovupd [{p} + 96], {c6:x}",
-            "vmovupd [{p} + 112], {c7:x}",
-            "vmovupd [{p} + 128], {c8:x}",
-            "vextractf128 [{p} + 144], {c0}, 1",
-            "vextractf128 [{p} + 160], {c1}, 1",
-            "vextractf128 [{p} + 176], {c2}, 1",
-            "vextractf128 [{p} + 192], {c3}, 1",
-            "vextractf128 [{p} + 208], {c4}, 1",
-            "vextractf128 [{p} + 224], {c5}, 1",
-            "vextractf128 [{p} + 240], {c6}, 1",
-            "vextractf128 [{p} + 256], {c7}, 1",
-            "vextractf128 [{p} + 272], {c8}, 1",
-            p = in(reg) p,
-            c0 = in(ymm_reg) c[0],
-            c1 = in(ymm_reg) c[1],
-            c2 = in(ymm_reg) c[2],
-            c3 = in(ymm_reg) c[3],
-            c4 = in(ymm_reg) c[4],
-            c5 = in(ymm_reg) c[5],
-            c6 = in(ymm_reg) c[6],
-            c7 = in(ymm_reg) c[7],
-            c8 = in(ymm_reg) c[8],
-            options(nostack, preserves_flags),
-        )
-    }
+/// Defines `unsafe fn $name(p: *mut u8, c: [__m256d; N])`, which stores the low half of
+/// `c[k]` at byte `p + 16k` and its high half at `p + 16(N + k)`, k < N, as 2N separate
+/// 16-byte stores: the layout of the `_mm256_storeu2_m128*` stores of `store_mat3` (N = 9),
+/// `store_vec3` (3) and `store_quat` (4) alike. Assembly because the compiler pairs
+/// neighbouring halves into 32-byte stores, each with a cross-lane shuffle (`vinsertf128`,
+/// `vperm2f128`) on the one port that also does every other shuffle, and many of them
+/// straddling cache lines, while a 16-byte store of a high half (`vextractf128` to memory)
+/// needs no shuffle. f64 `to_mat3` at 1,024 elements is bound by writing its 72 KiB (as long
+/// as a plain fill of them): 2.06 → 1.87 ns per element with this (same-process A/B).
+macro_rules! store_halves {
+    ($name:ident, $n:literal, $($k:literal),*) => {
+        /// See `store_halves!`.
+        ///
+        /// # Safety
+        /// `32 N` bytes at `p` must be valid for writes (any alignment); AVX (module
+        /// invariant).
+        #[inline]
+        #[target_feature(enable = "avx2")]
+        unsafe fn $name(p: *mut u8, c: [__m256d; $n]) {
+            // SAFETY: the caller's contract: 32 N writable bytes at p; registers otherwise.
+            unsafe {
+                core::arch::asm!(
+                    $(concat!("vmovupd [{p} + 16 * ", $k, "], {", $k, ":x}"),)*
+                    $(concat!("vextractf128 [{p} + 16 * (", $n, " + ", $k, ")], {", $k, "}, 1"),)*
+                    $(in(ymm_reg) c[$k],)*
+                    p = in(reg) p,
+                    options(nostack, preserves_flags),
+                )
+            }
+        }
+    };
 }
+store_halves!(store_halves_18, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8);
+store_halves!(store_halves_6, 3, 0, 1, 2);
+store_halves!(store_halves_8, 4, 0, 1, 2, 3);
 
 super::entry_points!(super::F32x8, super::F64x4, "avx2,fma");
