@@ -7,7 +7,7 @@
 //! `is_x86_feature_detected!("avx2")` and `("fma")` returned true.
 #![allow(unsafe_code)]
 
-use super::lanes::Lanes;
+use super::lanes::{each, Lanes};
 use super::sse2::{deinterleave3_body, interleave3_body, mat3_chunks_body, sh};
 use crate::{Matrix3, Quaternion, Vector3};
 use core::arch::x86_64::*;
@@ -90,6 +90,29 @@ ops!(
     -0.0f64
 );
 
+/// One integer unpack (`vpunpck*`) of two registers of f32 bits. Inline assembly, because the
+/// compiler rewrites the intrinsics into the floating-point unpacks (same bits): on Intel cores
+/// from Ice Lake on the integer forms issue on two ports and the floating-point ones on one,
+/// and the quaternion kernels are bound by their shuffles.
+macro_rules! int_unpack {
+    ($ins:literal, $a:expr, $b:expr) => {{
+        let (a, b): (__m256, __m256) = ($a, $b);
+        let out: __m256;
+        // SAFETY: a register-only AVX2 instruction (no memory, stack or flags); AVX2 per the
+        // module invariant.
+        unsafe {
+            core::arch::asm!(
+                concat!($ins, " {o}, {a}, {b}"),
+                o = lateout(ymm_reg) out,
+                a = in(ymm_reg) a,
+                b = in(ymm_reg) b,
+                options(pure, nomem, nostack, preserves_flags),
+            )
+        };
+        out
+    }};
+}
+
 /// 4×4 transpose within each 128-bit half (its own inverse).
 #[inline(always)]
 fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
@@ -105,6 +128,31 @@ fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
             _mm256_shuffle_ps::<{ sh(2, 3, 2, 3) }>(t2, t3),
         ]
     })
+}
+
+/// As `transpose4` with the integer unpacks, for the throughput-bound `*_quat_any` paths
+/// (`mul_pairs` at 1,024 f32: ≈ 1.1 → 0.7 ns per element). `load_quat` and the rest keep the
+/// floating-point unpacks: for `rotate_each` the integer form looked slower (within the noise
+/// of the measuring machine; the integer/float domain crossing adds latency), not yet settled.
+#[inline(always)]
+fn transpose4_int(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
+    avx!(transpose4_int_avx2(r0, r1, r2, r3))
+}
+
+/// `transpose4_int` proper (the assembly operands need the target feature on the function).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn transpose4_int_avx2(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
+    let t0 = int_unpack!("vpunpckldq", r0, r1);
+    let t1 = int_unpack!("vpunpckldq", r2, r3);
+    let t2 = int_unpack!("vpunpckhdq", r0, r1);
+    let t3 = int_unpack!("vpunpckhdq", r2, r3);
+    [
+        int_unpack!("vpunpcklqdq", t0, t1),
+        int_unpack!("vpunpckhqdq", t0, t1),
+        int_unpack!("vpunpcklqdq", t2, t3),
+        int_unpack!("vpunpckhqdq", t2, t3),
+    ]
 }
 
 impl Lanes for F32x8 {
@@ -190,20 +238,18 @@ impl Lanes for F32x8 {
             let a = _mm256_loadu2_m128(p.add(12), p);
             let b = _mm256_loadu2_m128(p.add(16), p.add(4));
             let c = _mm256_loadu2_m128(p.add(20), p.add(8));
-            deinterleave3_body!(_mm256_shuffle_ps, a, b, c).map(F32x8)
+            let [x, y, z] = deinterleave3_body!(_mm256_shuffle_ps, a, b, c);
+            [F32x8(x), F32x8(y), F32x8(z)]
         }
     }
     #[inline(always)]
     fn store_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
         assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            let [a, b, c] = interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0);
-            _mm256_storeu2_m128(p.add(12), p, a);
-            _mm256_storeu2_m128(p.add(16), p.add(4), b);
-            _mm256_storeu2_m128(p.add(20), p.add(8), c);
-        }
+        let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
+        let c = avx!([_mm256_castps_pd(a), _mm256_castps_pd(b), _mm256_castps_pd(c)]);
+        // SAFETY: 24 f32 (96 bytes) in bounds of the exclusive slice (asserted); register k's
+        // halves go to f32 4k and 12 + 4k.
+        unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn has_stream() -> bool {
@@ -260,7 +306,7 @@ impl Lanes for F32x8 {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
         assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
+        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
         // Chunk h's low half goes to f32 4h, its high half to 36 + 4h: paired into whole
         // 32-byte stores (f32 8j..8j+8), the middle one straddling the two halves.
         let s = avx!([
@@ -306,20 +352,18 @@ impl Lanes for F32x8 {
         let p = q.as_ptr() as *const f32;
         // SAFETY: 8 repr(C) quaternions are 32 contiguous f32 in bounds (asserted); row k holds
         // quaternion k (low half) and k + 4 (high half). AVX per the invariant.
-        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(4 * k + 16), p.add(4 * k))) };
-        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+        let r = unsafe { each!(k in [0, 1, 2, 3] => _mm256_loadu2_m128(p.add(4 * k + 16), p.add(4 * k))) };
+        let t = transpose4(r[0], r[1], r[2], r[3]);
+        each!(k in [0, 1, 2, 3] => F32x8(t[k]))
     }
     #[inline(always)]
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
         assert!(out.len() >= 8);
         let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
-        let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            for (k, row) in rows.iter().enumerate() {
-                _mm256_storeu2_m128(p.add(4 * k + 16), p.add(4 * k), *row);
-            }
-        }
+        let c = avx!(each!(k in [0, 1, 2, 3] => _mm256_castps_pd(rows[k])));
+        // SAFETY: 32 f32 (128 bytes) in bounds of the exclusive slice (asserted); row k's
+        // halves go to f32 4k and 16 + 4k.
+        unsafe { store_halves_8(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn load_quat_any(q: &[Quaternion<f32>]) -> [Self; 4] {
@@ -328,13 +372,14 @@ impl Lanes for F32x8 {
         // SAFETY: 32 contiguous f32 in bounds (asserted); row k holds quaternions 2k and 2k+1,
         // so after the in-lane transpose the low halves hold quaternions 0, 2, 4, 6 and the
         // high halves 1, 3, 5, 7 (whole 256-bit loads, no inserts). AVX per the invariant.
-        let r = unsafe { [0, 1, 2, 3].map(|k| _mm256_loadu_ps(p.add(8 * k))) };
-        transpose4(r[0], r[1], r[2], r[3]).map(F32x8)
+        let r = unsafe { each!(k in [0, 1, 2, 3] => _mm256_loadu_ps(p.add(8 * k))) };
+        let t = transpose4_int(r[0], r[1], r[2], r[3]);
+        each!(k in [0, 1, 2, 3] => F32x8(t[k]))
     }
     #[inline(always)]
     fn store_quat_any(r: [Self; 4], out: &mut [Quaternion<f32>]) {
         assert!(out.len() >= 8);
-        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let rows = transpose4_int(r[0].0, r[1].0, r[2].0, r[3].0);
         let p = out.as_mut_ptr() as *mut f32;
         // SAFETY: 32 f32 in bounds of the exclusive slice (asserted); row k is quaternions 2k,
         // 2k+1 (the order of `load_quat_any`). AVX per the invariant.
@@ -349,7 +394,7 @@ impl Lanes for F32x8 {
         assert!(out.len() >= 8);
         let p = out.as_mut_ptr() as *mut f32;
         assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let rows = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
+        let rows = transpose4_int(r[0].0, r[1].0, r[2].0, r[3].0);
         // SAFETY: 32 f32 in bounds (asserted); row k (quaternions 2k, 2k+1) goes whole to the
         // 32-byte aligned f32 8k. AVX per the invariant.
         unsafe {
@@ -364,14 +409,14 @@ impl Lanes for F32x8 {
         let p = q.as_ptr() as *const f32;
         // SAFETY: 32 contiguous f32 in bounds (asserted); register k holds quaternions 2k
         // (low half) and 2k+1 (high half) as stored. AVX per the invariant.
-        unsafe { [0, 1, 2, 3].map(|k| F32x8(_mm256_loadu_ps(p.add(8 * k)))) }
+        unsafe { each!(k in [0, 1, 2, 3] => F32x8(_mm256_loadu_ps(p.add(8 * k)))) }
     }
     #[inline(always)]
     fn raw_dot(a: [Self; 4], b: [Self; 4]) -> Self {
         // Three horizontal adds leave the dot of quaternion 2k in lane k of the low half and
         // of 2k+1 in lane k of the high half: 9 operations instead of two transposes.
         avx!({
-            let p: [__m256; 4] = core::array::from_fn(|k| _mm256_mul_ps(a[k].0, b[k].0));
+            let p = each!(k in [0, 1, 2, 3] => _mm256_mul_ps(a[k].0, b[k].0));
             F32x8(_mm256_hadd_ps(_mm256_hadd_ps(p[0], p[1]), _mm256_hadd_ps(p[2], p[3])))
         })
     }
@@ -386,7 +431,7 @@ impl Lanes for F32x8 {
                 (_mm256_permute_ps::<0xAA>(wa), _mm256_permute_ps::<0xAA>(wb)),
                 (_mm256_permute_ps::<0xFF>(wa), _mm256_permute_ps::<0xFF>(wb)),
             ];
-            core::array::from_fn(|k| F32x8(_mm256_fmadd_ps(a[k].0, w[k].0, _mm256_mul_ps(b[k].0, w[k].1))))
+            each!(k in [0, 1, 2, 3] => F32x8(_mm256_fmadd_ps(a[k].0, w[k].0, _mm256_mul_ps(b[k].0, w[k].1))))
         })
     }
     #[inline(always)]
@@ -421,30 +466,27 @@ impl Lanes for F32x8 {
         // SAFETY: matrix k spans f32 9k..9k+9, k < 8, all in bounds (asserted); each 4-wide
         // load stays inside one matrix. AVX per the invariant.
         let (lo, hi, c) = unsafe {
-            let lo = [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(9 * (k + 4)), p.add(9 * k)));
-            let hi = [0, 1, 2, 3].map(|k| _mm256_loadu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4)));
-            let l = |k: usize| *p.add(9 * k + 8);
-            let c = _mm256_set_ps(l(7), l(6), l(5), l(4), l(3), l(2), l(1), l(0));
+            let lo = each!(k in [0, 1, 2, 3] => _mm256_loadu2_m128(p.add(9 * (k + 4)), p.add(9 * k)));
+            let hi = each!(k in [0, 1, 2, 3] => _mm256_loadu2_m128(p.add(9 * (k + 4) + 4), p.add(9 * k + 4)));
+            let l = each!(k in [0, 1, 2, 3, 4, 5, 6, 7] => *p.add(9 * k + 8));
+            let c = _mm256_set_ps(l[7], l[6], l[5], l[4], l[3], l[2], l[1], l[0]);
             (lo, hi, c)
         };
         let a = transpose4(lo[0], lo[1], lo[2], lo[3]);
         let b = transpose4(hi[0], hi[1], hi[2], hi[3]);
-        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c].map(F32x8)
+        let r = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c];
+        each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => F32x8(r[k]))
     }
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
         assert!(out.len() >= 8);
         // Low halves hold matrices 0–3 (f32 0..36), high halves matrices 4–7 (f32 36..72),
         // so chunk h goes to 4h and 36 + 4h: in-lane shuffles only.
-        let chunks = avx!(mat3_chunks_body!(_mm256_shuffle_ps, r.map(|x| x.0)));
-        let p = out.as_mut_ptr() as *mut f32;
-        // SAFETY: 8 repr(C) matrices are 72 contiguous f32 of the exclusive slice (asserted);
-        // the writes cover 4h..4h+4 and 36+4h..40+4h, h < 9. AVX per the invariant.
-        unsafe {
-            for (h, c) in chunks.iter().enumerate() {
-                _mm256_storeu2_m128(p.add(36 + 4 * h), p.add(4 * h), *c);
-            }
-        }
+        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
+        let c = avx!(each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => _mm256_castps_pd(c[k])));
+        // SAFETY: 8 repr(C) matrices are 72 contiguous f32 (288 bytes) of the exclusive slice
+        // (asserted); chunk h goes to f32 4h and 36 + 4h, i.e. bytes 16h and 144 + 16h.
+        unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, c) }
     }
 }
 
@@ -553,13 +595,14 @@ impl Lanes for F64x4 {
     fn store_vec3(r: [Self; 3], out: &mut [Vector3<f64>]) {
         assert!(out.len() >= 4);
         let [x, y, z] = [r[0].0, r[1].0, r[2].0];
-        let p = out.as_mut_ptr() as *mut f64;
-        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            _mm256_storeu2_m128d(p.add(6), p, _mm256_shuffle_pd::<0b0000>(x, y));
-            _mm256_storeu2_m128d(p.add(8), p.add(2), _mm256_shuffle_pd::<0b1010>(z, x));
-            _mm256_storeu2_m128d(p.add(10), p.add(4), _mm256_shuffle_pd::<0b1111>(y, z));
-        }
+        let c = avx!([
+            _mm256_shuffle_pd::<0b0000>(x, y),
+            _mm256_shuffle_pd::<0b1010>(z, x),
+            _mm256_shuffle_pd::<0b1111>(y, z)
+        ]);
+        // SAFETY: 12 f64 (96 bytes) in bounds of the exclusive slice (asserted); c[k]'s halves
+        // go to f64 2k and 6 + 2k.
+        unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
@@ -584,25 +627,26 @@ impl Lanes for F64x4 {
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
         assert!(out.len() >= 4);
         let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
-        let p = out.as_mut_ptr() as *mut f64;
-        // SAFETY: 16 f64 in bounds of the exclusive slice (asserted); AVX per the invariant.
-        unsafe {
-            _mm256_storeu2_m128d(p.add(8), p, _mm256_unpacklo_pd(x, y));
-            _mm256_storeu2_m128d(p.add(10), p.add(2), _mm256_unpacklo_pd(z, w));
-            _mm256_storeu2_m128d(p.add(12), p.add(4), _mm256_unpackhi_pd(x, y));
-            _mm256_storeu2_m128d(p.add(14), p.add(6), _mm256_unpackhi_pd(z, w));
-        }
+        let c = avx!([
+            _mm256_unpacklo_pd(x, y),
+            _mm256_unpacklo_pd(z, w),
+            _mm256_unpackhi_pd(x, y),
+            _mm256_unpackhi_pd(z, w),
+        ]);
+        // SAFETY: 16 f64 (128 bytes) in bounds of the exclusive slice (asserted); c[k]'s
+        // halves go to f64 2k and 8 + 2k.
+        unsafe { store_halves_8(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
     fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
         assert!(m.len() >= 4);
-        let e = [0, 1, 2, 3].map(|k| m[k].to_cols_flat());
-        core::array::from_fn(|k| F64x4(avx!(_mm256_set_pd(e[3][k], e[2][k], e[1][k], e[0][k]))))
+        let e = each!(k in [0, 1, 2, 3] => m[k].to_cols_flat());
+        each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => F64x4(avx!(_mm256_set_pd(e[3][k], e[2][k], e[1][k], e[0][k]))))
     }
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 4);
-        let r = r.map(|x| x.0);
+        let r = each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0);
         // Low halves hold matrices 0–1 (f64 0..18), high halves matrices 2–3 (f64 18..36).
         // Pair h (f64 2h, 2h+1) of the first two matrices is entries (c, c+1) of matrix 0 or 1
         // (one unpack), or (8, 0) across the boundary: one in-lane shuffle per pair.
@@ -617,15 +661,46 @@ impl Lanes for F64x4 {
             _mm256_unpackhi_pd(r[5], r[6]),
             _mm256_unpackhi_pd(r[7], r[8]),
         ]);
-        let p = out.as_mut_ptr() as *mut f64;
-        // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted);
-        // the writes cover 2h..2h+2 and 18+2h..20+2h, h < 9. AVX per the invariant.
-        unsafe {
-            for (h, x) in pairs.iter().enumerate() {
-                _mm256_storeu2_m128d(p.add(18 + 2 * h), p.add(2 * h), *x);
-            }
-        }
+        // Pair h's low half goes to f64 2h, its high half to f64 18 + 2h.
+        // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted).
+        unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, pairs) }
     }
 }
+
+/// Defines `unsafe fn $name(p: *mut u8, c: [__m256d; N])`, which stores the low half of
+/// `c[k]` at byte `p + 16k` and its high half at `p + 16(N + k)`, k < N, as 2N separate
+/// 16-byte stores: the layout of the `_mm256_storeu2_m128*` stores of `store_mat3` (N = 9),
+/// `store_vec3` (3) and `store_quat` (4) alike. Assembly because the compiler pairs
+/// neighbouring halves into 32-byte stores, each with a cross-lane shuffle (`vinsertf128`,
+/// `vperm2f128`) on the one port that also does every other shuffle, and many of them
+/// straddling cache lines, while a 16-byte store of a high half (`vextractf128` to memory)
+/// needs no shuffle. f64 `to_mat3` at 1,024 elements is bound by writing its 72 KiB (as long
+/// as a plain fill of them): 2.06 → 1.87 ns per element with this (same-process A/B).
+macro_rules! store_halves {
+    ($name:ident, $n:literal, $($k:literal),*) => {
+        /// See `store_halves!`.
+        ///
+        /// # Safety
+        /// `32 N` bytes at `p` must be valid for writes (any alignment); AVX (module
+        /// invariant).
+        #[inline]
+        #[target_feature(enable = "avx2")]
+        unsafe fn $name(p: *mut u8, c: [__m256d; $n]) {
+            // SAFETY: the caller's contract: 32 N writable bytes at p; registers otherwise.
+            unsafe {
+                core::arch::asm!(
+                    $(concat!("vmovupd [{p} + 16 * ", $k, "], {", $k, ":x}"),)*
+                    $(concat!("vextractf128 [{p} + 16 * (", $n, " + ", $k, ")], {", $k, "}, 1"),)*
+                    $(in(ymm_reg) c[$k],)*
+                    p = in(reg) p,
+                    options(nostack, preserves_flags),
+                )
+            }
+        }
+    };
+}
+store_halves!(store_halves_18, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8);
+store_halves!(store_halves_6, 3, 0, 1, 2);
+store_halves!(store_halves_8, 4, 0, 1, 2, 3);
 
 super::entry_points!(super::F32x8, super::F64x4, "avx2,fma");

@@ -9,6 +9,21 @@
 use super::scalar;
 use crate::{Matrix3, Quaternion, Real, Vector3};
 
+/// `[e(k₀), e(k₁), …]` written out element by element, `k` a `usize` literal in each: for the
+/// register arrays of the kernels instead of array `map` / `from_fn`. Those take a closure and
+/// LLVM may leave the call out of line, and then it is compiled without the entry point's
+/// target features (a call per group, registers through memory: batch `to_mat3` ran 2–3×
+/// slower after an unrelated change tipped that inlining decision).
+macro_rules! each {
+    ($k:ident in [$($i:literal),* $(,)?] => $e:expr) => {
+        [$({
+            let $k: usize = $i;
+            $e
+        }),*]
+    };
+}
+pub(crate) use each;
+
 // The Euler kernels live in `euler.rs`; re-exported for the backends' kernel tables.
 pub(crate) use super::euler::euler_to_quats;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -260,7 +275,7 @@ pub(crate) trait Lanes:
     /// layout.
     #[inline(always)]
     fn raw_combine(a: [Self; 4], wa: Self, b: [Self; 4], wb: Self) -> [Self; 4] {
-        core::array::from_fn(|k| a[k].mul_add(wa, b[k] * wb))
+        each!(k in [0, 1, 2, 3] => a[k].mul_add(wa, b[k] * wb))
     }
     /// Stores a group in the raw layout.
     #[inline(always)]
@@ -536,11 +551,13 @@ pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>],
 fn mul_lanes<L: Lanes>(a: [L; 4], b: [L; 4]) -> [L; 4] {
     let [ax, ay, az, aw] = a;
     let [bx, by, bz, bw] = b;
+    // One product and three fused steps per component (16 operations per group, not 20):
+    // the kernel is bound by its operation count, not by the latency of the chains.
     [
-        aw.mul_add(bx, ax * bw) + ay.mul_add(bz, -(az * by)),
-        aw.mul_add(by, -(ax * bz)) + ay.mul_add(bw, az * bx),
-        aw.mul_add(bz, ax * by) - ay.mul_add(bx, -(az * bw)),
-        aw.mul_add(bw, -(ax * bx)) - ay.mul_add(by, az * bz),
+        aw.mul_add(bx, ax.mul_add(bw, ay.mul_sub(bz, az * by))),
+        aw.mul_add(by, ay.mul_add(bw, az.mul_sub(bx, ax * bz))),
+        aw.mul_add(bz, az.mul_add(bw, ax.mul_sub(by, ay * bx))),
+        aw.mul_sub(bw, ax.mul_add(bx, ay.mul_add(by, az * bz))),
     ]
 }
 
@@ -556,6 +573,34 @@ pub(crate) fn mul_pairs<L: Lanes>(
         b: &[Quaternion<L::S>],
         out: &mut [Quaternion<L::S>],
     ) {
+        // Equal lengths up front, so the loops below carry one bound instead of three.
+        let n = a.len().min(b.len()).min(out.len());
+        let (a, b, out) = (&a[..n], &b[..n], &mut out[..n]);
+        let (a, b, out) = if STREAM {
+            (a, b, out)
+        } else {
+            // In cache: two groups per iteration (half the loop overhead, which competes with
+            // the shuffles and arithmetic for the same ports).
+            let m = n - n % (2 * L::N);
+            let (a2, a) = a.split_at(m);
+            let (b2, b) = b.split_at(m);
+            let (o2, out) = out.split_at_mut(m);
+            let pairs = a2.chunks_exact(2 * L::N).zip(b2.chunks_exact(2 * L::N));
+            for ((x, y), o) in pairs.zip(o2.chunks_exact_mut(2 * L::N)) {
+                let (x0, x1) = x.split_at(L::N);
+                let (y0, y1) = y.split_at(L::N);
+                let (o0, o1) = o.split_at_mut(L::N);
+                // The output lines ahead for writing: at 1,024 f64 elements inputs and output
+                // no longer fit in L1 (≈ 20% faster there; neutral for f32).
+                prefetch_write_ahead::<L, _>(o0);
+                prefetch_write_ahead::<L, _>(o1);
+                let r0 = mul_lanes(L::load_quat_any(x0), L::load_quat_any(y0));
+                let r1 = mul_lanes(L::load_quat_any(x1), L::load_quat_any(y1));
+                L::store_quat_any(r0, o0);
+                L::store_quat_any(r1, o1);
+            }
+            (a, b, out)
+        };
         let mut ca = a.chunks_exact(L::N);
         let mut cb = b.chunks_exact(L::N);
         let mut co = out.chunks_exact_mut(L::N);
@@ -563,8 +608,6 @@ pub(crate) fn mul_pairs<L: Lanes>(
             if STREAM {
                 prefetch_ahead::<L, _>(x);
                 prefetch_ahead::<L, _>(y);
-            } else {
-                prefetch_write_ahead::<L, _>(o);
             }
             let r = mul_lanes(L::load_quat_any(x), L::load_quat_any(y));
             if STREAM {
@@ -630,9 +673,8 @@ fn sinc_half_pi<L: Lanes>(z: L) -> L {
     if c.len() == 4 {
         // Estrin's scheme: the chain is 3 operations deep instead of 5 (slerp's lanes wait on
         // latency more than on issue).
-        let k = |i: usize| L::splat(c[i]);
-        let hi = z.mul_add(k(0), k(1));
-        let lo = z.mul_add(k(2), k(3));
+        let hi = z.mul_add(L::splat(c[0]), L::splat(c[1]));
+        let lo = z.mul_add(L::splat(c[2]), L::splat(c[3]));
         z.mul_add((z * z).mul_add(hi, lo), one)
     } else {
         z.mul_add(horner(z, c), one)
@@ -695,32 +737,48 @@ fn nlerp_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
     Some([l[0] * inv, l[1] * inv, l[2] * inv, l[3] * inv])
 }
 
+/// Each of `N` f64 constants in a register (a loop, not a closure: see `each!`).
+#[inline(always)]
+fn splat_all<L: Lanes, const N: usize>(c: [f64; N]) -> [L; N] {
+    let mut r = [L::splat(L::S::ZERO); N];
+    for i in 0..N {
+        r[i] = L::splat(L::S::from_f64(c[i]));
+    }
+    r
+}
+
 /// The weight of `Quaternion::slerp_fast` (interp.rs), lane by lane, with its coefficients.
 #[inline(always)]
 fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
-    let q = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_Q[i]));
+    let q = splat_all::<L, 3>(crate::interp::FAST_Q);
     let z = t * t * theta2;
     let z2 = z * z;
-    t * z2.mul_add(z.mul_add(q(2), q(1)), z.mul_add(q(0), L::splat(L::S::ONE)))
+    t * z2.mul_add(z.mul_add(q[2], q[1]), z.mul_add(q[0], L::splat(L::S::ONE)))
 }
 
-/// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
-/// lane by lane, θ² as `interp::fast_theta2`.
+/// The weights of `Quaternion::slerp_fast` per lane from the dot products `d`: a's, b's with
+/// the sign of `d`, and 1/|wa a + wb b| (θ² as `interp::fast_theta2`).
 #[inline(always)]
-fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+fn slerp_fast_weights<L: Lanes>(d: L, t: L) -> (L, L, L) {
     let one = L::splat(L::S::ONE);
-    let h = |i: usize| L::splat(L::S::from_f64(crate::interp::FAST_H[i]));
-    let d = dot4(a, b);
+    let h = splat_all::<L, 6>(crate::interp::FAST_H);
     let x = d.abs();
     let x2 = x * x;
     let x4 = x2 * x2;
-    let theta2 = x4.mul_add(x.mul_add(h(5), h(4)), x2.mul_add(x.mul_add(h(3), h(2)), x.mul_add(h(1), h(0))));
+    let theta2 = x4.mul_add(x.mul_add(h[5], h[4]), x2.mul_add(x.mul_add(h[3], h[2]), x.mul_add(h[1], h[0])));
     let wa = fast_weight(one - t, theta2);
     let wb = fast_weight(t, theta2);
     // copysign(weight, d)
     let wbs = wb.abs().or(d.and(L::sign_bit()));
     let n2 = wa.mul_add(wa, wb.mul_add(wb, (wa * wb) * (x + x)));
-    let inv = one / n2.sqrt();
+    (wa, wbs, one / n2.sqrt())
+}
+
+/// `Quaternion::slerp_fast` of one group (never needs the scalar path): the scalar formula
+/// lane by lane.
+#[inline(always)]
+fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
+    let (wa, wbs, inv) = slerp_fast_weights(dot4(a, b), t);
     let q = [
         a[0].mul_add(wa, b[0] * wbs),
         a[1].mul_add(wa, b[1] * wbs),
@@ -728,6 +786,16 @@ fn slerp_fast_lanes<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> Option<[L; 4]> {
         a[3].mul_add(wa, b[3] * wbs),
     ];
     Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
+}
+
+/// `slerp_fast_lanes` at one t in the raw layout: only the dot products and the weights are
+/// per lane, so the normalisation folds into the weights and no transpose is needed (as
+/// `slerp_inner_lanes`; the transposes were most of the fast kernel's cost, which left it
+/// slower than the exact one). A few ulp from the scalar path (the division is a product).
+#[inline(always)]
+fn slerp_fast_raw<L: Lanes>(a: [L; 4], b: [L; 4], t: L) -> [L; 4] {
+    let (wa, wbs, inv) = slerp_fast_weights(L::raw_dot(a, b), t);
+    L::raw_combine(a, wa * inv, b, wbs * inv)
 }
 
 type Q<L> = Quaternion<<L as Lanes>::S>;
@@ -778,9 +846,10 @@ impl<L: Lanes> OneT<L> for Nlerp<L> {
 #[derive(Clone, Copy)]
 struct SlerpFast<L>(L);
 impl<L: Lanes> OneT<L> for SlerpFast<L> {
+    const RAW: bool = true;
     #[inline(always)]
     fn lanes(self, a: [L; 4], b: [L; 4]) -> Option<[L; 4]> {
-        slerp_fast_lanes(a, b, self.0)
+        Some(slerp_fast_raw(a, b, self.0))
     }
 }
 
@@ -964,18 +1033,26 @@ pub(crate) fn from_mat3<L: Lanes>(m: &[Matrix3<L::S>], out: &mut [Quaternion<L::
         let zero = L::splat(L::S::ZERO);
         let (s01, d01) = (m00 + m11, m00 - m11);
         let (c_xy, c_x, c_z) = (m22.lt(zero), m11.lt(m00), s01.lt(zero));
-        let pick = |x: L, y: L, z: L, w: L| L::select(c_xy, L::select(c_x, x, y), L::select(c_z, z, w));
+        // A nested fn rather than a closure (see `each!`).
+        #[inline(always)]
+        fn pick<L: Lanes>(c: (L, L, L), x: L, y: L, z: L, w: L) -> L {
+            L::select(c.0, L::select(c.1, x, y), L::select(c.2, z, w))
+        }
+        let c = (c_xy, c_x, c_z);
         let (one_m22, one_p22) = (one - m22, one + m22);
-        let t = pick(one_m22 + d01, one_m22 - d01, one_p22 - s01, one_p22 + s01);
+        let t = pick(c, one_m22 + d01, one_m22 - d01, one_p22 - s01, one_p22 + s01);
         let s = half / t.sqrt();
         let h = t * s;
         let a = (m21 - m12) * s;
         let b = (m02 - m20) * s;
-        let c = (m10 - m01) * s;
+        let cz = (m10 - m01) * s;
         let d = (m01 + m10) * s;
         let e = (m02 + m20) * s;
         let f = (m12 + m21) * s;
-        L::store_quat([pick(h, d, e, a), pick(d, h, f, b), pick(e, f, h, c), pick(a, b, c, h)], o);
+        L::store_quat(
+            [pick(c, h, d, e, a), pick(c, d, h, f, b), pick(c, e, f, h, cz), pick(c, a, b, cz, h)],
+            o,
+        );
     }
     scalar::from_mat3(cm.remainder(), co.into_remainder());
 }
