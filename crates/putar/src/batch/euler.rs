@@ -92,31 +92,32 @@ impl AtanReal for f32 {
 /// is about log₂ of the degree long instead of the degree.
 #[inline(always)]
 fn poly<L: Lanes>(z: L, c: &[L::S]) -> L {
-    let k = |i: usize| L::splat(c[i]);
+    // Splats written out, not through a closure: a closure in a #[target_feature] kernel may be
+    // compiled out of line without the feature.
     match c.len() {
         11 => {
             let z2 = z * z;
             let z4 = z2 * z2;
             let z8 = z4 * z4;
             // c[10 − j] is the coefficient of z^j.
-            let e0 = k(9).mul_add(z, k(10));
-            let e1 = k(7).mul_add(z, k(8));
-            let e2 = k(5).mul_add(z, k(6));
-            let e3 = k(3).mul_add(z, k(4));
-            let e4 = k(1).mul_add(z, k(2));
+            let e0 = L::splat(c[9]).mul_add(z, L::splat(c[10]));
+            let e1 = L::splat(c[7]).mul_add(z, L::splat(c[8]));
+            let e2 = L::splat(c[5]).mul_add(z, L::splat(c[6]));
+            let e3 = L::splat(c[3]).mul_add(z, L::splat(c[4]));
+            let e4 = L::splat(c[1]).mul_add(z, L::splat(c[2]));
             let f0 = e1.mul_add(z2, e0);
             let f1 = e3.mul_add(z2, e2);
-            let f2 = k(0).mul_add(z2, e4);
+            let f2 = L::splat(c[0]).mul_add(z2, e4);
             let g0 = f1.mul_add(z4, f0);
             f2.mul_add(z8, g0)
         }
         5 => {
             let z2 = z * z;
             let z4 = z2 * z2;
-            let e0 = k(3).mul_add(z, k(4));
-            let e1 = k(1).mul_add(z, k(2));
+            let e0 = L::splat(c[3]).mul_add(z, L::splat(c[4]));
+            let e1 = L::splat(c[1]).mul_add(z, L::splat(c[2]));
             let f0 = e1.mul_add(z2, e0);
-            k(0).mul_add(z4, f0)
+            L::splat(c[0]).mul_add(z4, f0)
         }
         _ => horner(z, c),
     }
