@@ -18,6 +18,32 @@ fn half_angle<T: Real>(n: T, w: T) -> T {
     w.select_lt(n, T::FRAC_PI_2 - a, a)
 }
 
+/// sin and cos of angle/2 in f64 for `f32` (`None` for `f64`, and for |angle/2| beyond the
+/// polynomial's range, NaN or ±∞: then the library's `sin_cos`). The f32 library call costs
+/// more than the whole polynomial in f64 (`simd::trig`), whose results rounded to f32 are
+/// the correctly rounded sine and cosine but in rare ties.
+#[inline(always)]
+pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
+    if core::mem::size_of::<T>() != 4 {
+        return None;
+    }
+    let h = angle.to_f64() * 0.5; // exact
+    if !(h.abs() <= crate::simd::trig::LIMIT) {
+        return None;
+    }
+    Some(crate::simd::trig::sin_cos1::<{ crate::simd::trig::N_F32 }>(h))
+}
+
+/// (sin(angle/2), cos(angle/2)) for the axis rotations: [`half_sin_cos_f32`] rounded, or the
+/// library's.
+#[inline(always)]
+fn half_sin_cos<T: Real>(angle: T) -> (T, T) {
+    match half_sin_cos_f32(angle) {
+        Some((s, c)) => (T::from_f64(s), T::from_f64(c)),
+        None => (angle * T::HALF).sin_cos(),
+    }
+}
+
 impl<T: Real> Quaternion<T> {
     /// The rotation by `angle` radians about the unit axis û: q = cos(θ/2) + sin(θ/2) û
     /// (the paper's rotation quaternion). Counter-clockwise looking down the axis in a
@@ -39,6 +65,16 @@ impl<T: Real> Quaternion<T> {
             axis.is_normalized() || !axis.is_finite(),
             "from_axis_angle: axis {axis:?} is not unit"
         );
+        if core::mem::size_of::<T>() == 4 {
+            let h = angle.to_f64() * 0.5; // exact
+            if h.abs() <= crate::simd::trig::LIMIT {
+                // f32: sine and cosine in f64, and each component rounded once from the f64
+                // product instead of rounding the sine first.
+                let q =
+                    crate::simd::trig::axis_angle_f32([axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()], h);
+                return Self::from_array(q.map(|v| T::from_f64(v as f64)));
+            }
+        }
         let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_scalar_vector(c, axis * s)
     }
@@ -69,7 +105,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_rotation_x(angle: T) -> Self {
-        let (s, c) = (angle * T::HALF).sin_cos();
+        let (s, c) = half_sin_cos(angle);
         Self::from_xyzw(s, T::ZERO, T::ZERO, c)
     }
 
@@ -82,7 +118,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_rotation_y(angle: T) -> Self {
-        let (s, c) = (angle * T::HALF).sin_cos();
+        let (s, c) = half_sin_cos(angle);
         Self::from_xyzw(T::ZERO, s, T::ZERO, c)
     }
 
@@ -95,7 +131,7 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn from_rotation_z(angle: T) -> Self {
-        let (s, c) = (angle * T::HALF).sin_cos();
+        let (s, c) = half_sin_cos(angle);
         Self::from_xyzw(T::ZERO, T::ZERO, s, c)
     }
 

@@ -336,20 +336,27 @@ impl<T: Real> Quaternion<T> {
         } else {
             ((seq.axes[2], angles[2]), (seq.axes[1], angles[1]), (seq.axes[0], angles[0]))
         };
-        let h = [(f0.1 * T::HALF).sin_cos(), (f1.1 * T::HALF).sin_cos(), (f2.1 * T::HALF).sin_cos()];
-        macro_rules! dispatch {
-            ($($a:ident $b:ident $c:ident => $u:literal $v:literal $t:literal),*) => {
-                match (f0.0, f1.0, f2.0) {
-                    $((Axis::$a, Axis::$b, Axis::$c) => compose::<T, $u, $v, $t>(h),)*
-                    // Unreachable: an EulerSeq never repeats adjacent axes.
-                    _ => Self::NAN,
-                }
-            };
+        let axes = (f0.0, f1.0, f2.0);
+        if core::mem::size_of::<T>() == 4 {
+            // f32: the three half-angle sines and cosines in f64 (two lanes and one, one
+            // shared reduction scheme, no library call), the product in f64, one rounding.
+            use crate::simd::trig::{sin_cos1, sin_cos2, LIMIT, N_F32};
+            let h = [f0.1.to_f64() * 0.5, f1.1.to_f64() * 0.5, f2.1.to_f64() * 0.5];
+            // `&`, not `&&`: one test of three compares (false for NaN and ±∞).
+            if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
+                let (s, c) = sin_cos2::<N_F32>([h[0], h[1]]);
+                let (s2, c2) = sin_cos1::<N_F32>(h[2]);
+                let q = compose_axes::<f64>(axes, [(s[0], c[0]), (s[1], c[1]), (s2, c2)]);
+                return Self::from_xyzw(
+                    T::from_f64(q.x),
+                    T::from_f64(q.y),
+                    T::from_f64(q.z),
+                    T::from_f64(q.w),
+                );
+            }
         }
-        dispatch!(
-            X Y Z => 0 1 2, X Z Y => 0 2 1, Y X Z => 1 0 2, Y Z X => 1 2 0, Z X Y => 2 0 1, Z Y X => 2 1 0,
-            X Y X => 0 1 0, X Z X => 0 2 0, Y X Y => 1 0 1, Y Z Y => 1 2 1, Z X Z => 2 0 2, Z Y Z => 2 1 2
-        )
+        let h = [(f0.1 * T::HALF).sin_cos(), (f1.1 * T::HALF).sin_cos(), (f2.1 * T::HALF).sin_cos()];
+        compose_axes::<T>(axes, h)
     }
 
     /// Euler angles (radians) of the rotation in the convention `seq`, in the order of the
@@ -402,6 +409,24 @@ impl<T: Real> Quaternion<T> {
             X Y X => 0 1 0, X Z X => 0 2 0, Y X Y => 1 0 1, Y Z Y => 1 2 1, Z X Z => 2 0 2, Z Y Z => 2 1 2
         )
     }
+}
+
+/// [`compose`] for the axes of the factors, left to right.
+#[inline(always)]
+fn compose_axes<T: Real>(axes: (Axis, Axis, Axis), h: [(T, T); 3]) -> Quaternion<T> {
+    macro_rules! dispatch {
+        ($($a:ident $b:ident $c:ident => $u:literal $v:literal $t:literal),*) => {
+            match axes {
+                $((Axis::$a, Axis::$b, Axis::$c) => compose::<T, $u, $v, $t>(h),)*
+                // Unreachable: an EulerSeq never repeats adjacent axes.
+                _ => Quaternion::NAN,
+            }
+        };
+    }
+    dispatch!(
+        X Y Z => 0 1 2, X Z Y => 0 2 1, Y X Z => 1 0 2, Y Z X => 1 2 0, Z X Y => 2 0 1, Z Y X => 2 1 0,
+        X Y X => 0 1 0, X Z X => 0 2 0, Y X Y => 1 0 1, Y Z Y => 1 2 1, Z X Z => 2 0 2, Z Y Z => 2 1 2
+    )
 }
 
 /// q_u(α) q_v(β) q_t(γ) from the half-angle sines and cosines, for constant axis indices (so
