@@ -23,6 +23,16 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn to_mat3(self) -> Matrix3<T> {
+        if core::mem::size_of::<T>() == 4 {
+            // f32: the SSE form of the same formula (`simd::mat3`), same bits.
+            let a = self.to_array().map(|v| v.to_f32());
+            let m = crate::simd::mat3::to_mat3_f32(a).map(|v| T::from_f64(v as f64));
+            return Matrix3::from_cols(
+                Vector3::new(m[0], m[1], m[2]),
+                Vector3::new(m[3], m[4], m[5]),
+                Vector3::new(m[6], m[7], m[8]),
+            );
+        }
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);
         let (x2, y2, z2) = (x + x, y + y, z + z);
         let (xx, yy, zz) = (x * x2, y * y2, z * z2);

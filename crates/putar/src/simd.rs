@@ -1470,3 +1470,114 @@ pub(crate) mod trig {
         }
     }
 }
+
+/// Quaternion → rotation matrix for the single operation (`Quaternion::to_mat3`). A separate
+/// block, like `trig`.
+pub(crate) mod mat3 {
+    /// The nine entries of the f32 matrix in memory order (column-major) by the reference
+    /// formula of `matrix.rs`, same operations, same bits: with q2 = q + q, xx = x·2x, …,
+    /// xy = x·2y, …, wz = w·2z, the diagonal (1 − a) − b and the rest sums of two products.
+    ///
+    /// In SSE: entries 0–3 and 4–7 are each (C + P) + Q, where C = (1, −0, −0, −0) and P, Q are
+    /// products of one shuffle of q and one of q2, signs applied by xor (−0 + p = p exactly,
+    /// and the two terms of an off-diagonal sum may go either way); entry 8, (1 − xx) − yy,
+    /// reuses lane 0 of the 4–7 sum and of P for 0–3. 7 shuffles, 4 multiplications, 5
+    /// additions and 4 sign flips, against ~50 instructions of the compiler's vectorisation
+    /// of the scalar formula.
+    #[inline(always)]
+    pub(crate) fn to_mat3_f32(q: [f32; 4]) -> [f32; 9] {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE is x86-64 baseline; the load reads the 16 bytes of `q`, the stores write
+        // out[0..4], out[4..8] and out[8] (unaligned).
+        unsafe {
+            use core::arch::x86_64::*;
+            // _MM_SHUFFLE(d, c, b, a) picks lanes (a, b, c, d).
+            const fn sh(a: i32, b: i32, c: i32, d: i32) -> i32 {
+                a | (b << 2) | (c << 4) | (d << 6)
+            }
+            const X: i32 = 0;
+            const Y: i32 = 1;
+            const Z: i32 = 2;
+            const W: i32 = 3;
+            let v = _mm_loadu_ps(q.as_ptr());
+            let v2 = _mm_add_ps(v, v);
+            let c = _mm_set_ps(-0.0, -0.0, -0.0, 1.0);
+            // Lanes (f·2g) with their signs: P0 = (−yy, xy, xz, xy), Q0 = (−zz, wz, −wy, −wz),
+            // P1 = (−xx, yz, xz, yz), Q1 = (−zz, wx, wy, −wx).
+            let neg0 = _mm_set_ps(0.0, 0.0, 0.0, -0.0);
+            let fq = _mm_shuffle_ps::<{ sh(Z, W, W, W) }>(v, v);
+            let p0 = _mm_mul_ps(
+                _mm_shuffle_ps::<{ sh(Y, X, X, X) }>(v, v),
+                _mm_shuffle_ps::<{ sh(Y, Y, Z, Y) }>(v2, v2),
+            );
+            let p0 = _mm_xor_ps(p0, neg0);
+            let q0 = _mm_mul_ps(fq, _mm_shuffle_ps::<{ sh(Z, Z, Y, Z) }>(v2, v2));
+            let q0 = _mm_xor_ps(q0, _mm_set_ps(-0.0, -0.0, 0.0, -0.0));
+            let p1 = _mm_mul_ps(
+                _mm_shuffle_ps::<{ sh(X, Y, X, Y) }>(v, v),
+                _mm_shuffle_ps::<{ sh(X, Z, Z, Z) }>(v2, v2),
+            );
+            let p1 = _mm_xor_ps(p1, neg0);
+            let q1 = _mm_mul_ps(fq, _mm_shuffle_ps::<{ sh(Z, X, Y, X) }>(v2, v2));
+            let q1 = _mm_xor_ps(q1, _mm_set_ps(-0.0, 0.0, 0.0, -0.0));
+            let a1 = _mm_add_ps(c, p1);
+            let mut out = [0.0f32; 9];
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_add_ps(_mm_add_ps(c, p0), q0));
+            _mm_storeu_ps(out.as_mut_ptr().add(4), _mm_add_ps(a1, q1));
+            _mm_store_ss(out.as_mut_ptr().add(8), _mm_add_ss(a1, p0));
+            out
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            to_mat3_ref(q)
+        }
+    }
+
+    /// The reference formula (the generic `to_mat3`) on arrays.
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    pub(crate) fn to_mat3_ref<T: crate::Real>(q: [T; 4]) -> [T; 9] {
+        let [x, y, z, w] = q;
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let one = T::ONE;
+        [one - yy - zz, xy + wz, xz - wy, xy - wz, one - xx - zz, yz + wx, xz + wy, yz - wx, one - xx - yy]
+    }
+
+    #[cfg(test)]
+    mod tests {
+        /// The SSE kernel equals the reference bit for bit: unit and non-unit quaternions,
+        /// signed zeros, tiny, subnormal and large components (not so large that 2x
+        /// overflows, where the two products' orders could differ), NaN and ±∞.
+        #[test]
+        fn to_mat3_f32_matches_reference_bitwise() {
+            let specials = [0.0f32, -0.0, 1.0, -1.0, 0.5, 1e-40, -1e-20, 3e18, f32::INFINITY, f32::NAN];
+            let mut state = 0x6a09_e667_f3bc_c908u64;
+            let mut next = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state
+            };
+            for i in 0..300_000 {
+                let mut u = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+                let mut q = [u(), u(), u(), u()];
+                if i % 3 == 0 {
+                    let n = q.iter().map(|x| x * x).sum::<f32>().sqrt();
+                    q = q.map(|x| x / n);
+                }
+                if i % 17 == 0 {
+                    let k = next() as usize;
+                    q[k % 4] = specials[(k >> 8) % specials.len()];
+                }
+                let (got, want) = (super::to_mat3_f32(q), super::to_mat3_ref(q));
+                for k in 0..9 {
+                    let same = got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan());
+                    assert!(same, "{q:?}: entry {k}: {got:?}, reference {want:?}");
+                }
+            }
+        }
+    }
+}
