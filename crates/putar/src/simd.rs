@@ -445,9 +445,10 @@ impl SingleOps for f64 {
     fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
         crate::quat::normalize_in_range_scalar(q)
     }
+    /// See `nlerp64::nlerp_f64` (branch-free hemisphere choice).
     #[inline(always)]
     fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
-        crate::quat::nlerp_scalar(a, b, t)
+        nlerp64::nlerp_f64(a, b, t)
     }
     #[inline(always)]
     fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
@@ -1578,6 +1579,124 @@ pub(crate) mod mat3 {
                     assert!(same, "{q:?}: entry {k}: {got:?}, reference {want:?}");
                 }
             }
+        }
+    }
+}
+
+/// nlerp for f64 (`Quaternion::nlerp`) without a branch on the hemisphere: random pairs flip
+/// half the time, and the scalar form's branch then mispredicts. A separate block, like `trig`.
+pub(crate) mod nlerp64 {
+    /// ‖l‖² in (1e-290, 1e290): one unsigned compare of the bits (negative and NaN patterns
+    /// are above 1e290's).
+    #[inline(always)]
+    fn in_range(n: f64) -> bool {
+        let (lo, hi) = ((1e-290f64).to_bits() + 1, (1e290f64).to_bits());
+        n.to_bits().wrapping_sub(lo) < hi - lo
+    }
+
+    /// The reference: d = (x x' + z z') + (y y' + w w'); `b` negated when d's sign bit is set
+    /// (negative, or the −0 tie, where both ways are equally short); l = a + (b − a)·t;
+    /// n = (l_x² + l_z²) + (l_y² + l_w²); l·(1/√n) in range, the rescaling `normalize`
+    /// otherwise (zero, tiny, huge or NaN norms).
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    pub(crate) fn nlerp_f64_ref(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        let d = (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]);
+        let b = if d.is_sign_negative() { b.map(|v| -v) } else { b };
+        let l: [f64; 4] = core::array::from_fn(|k| a[k] + (b[k] - a[k]) * t);
+        let n = (l[0] * l[0] + l[2] * l[2]) + (l[1] * l[1] + l[3] * l[3]);
+        if in_range(n) {
+            let inv = 1.0 / crate::Real::sqrt(n);
+            l.map(|v| v * inv)
+        } else {
+            crate::Quaternion::from_array(l).normalize_rescaled().to_array()
+        }
+    }
+
+    /// The SSE2 form of [`nlerp_f64_ref`] (lo = (x, y), hi = (z, w)), the same operations lane
+    /// for lane, the flip as d's sign bit xored into `b`.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn nlerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        // SAFETY: SSE2 is x86-64 baseline; the loads read the 32 bytes of `a` and `b`, the
+        // stores write the 32 bytes of `out` (all unaligned); the rest touches registers only.
+        unsafe {
+            use core::arch::x86_64::*;
+            let (alo, ahi) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(a.as_ptr().add(2)));
+            let (blo, bhi) = (_mm_loadu_pd(b.as_ptr()), _mm_loadu_pd(b.as_ptr().add(2)));
+            // (x x' + z z', y y' + w w'), then the two halves added (in both lanes).
+            let p = _mm_add_pd(_mm_mul_pd(alo, blo), _mm_mul_pd(ahi, bhi));
+            let d = _mm_add_pd(p, _mm_shuffle_pd::<0b01>(p, p));
+            let flip = _mm_and_pd(d, _mm_set1_pd(-0.0));
+            let vt = _mm_set1_pd(t);
+            let llo = _mm_add_pd(alo, _mm_mul_pd(_mm_sub_pd(_mm_xor_pd(blo, flip), alo), vt));
+            let lhi = _mm_add_pd(ahi, _mm_mul_pd(_mm_sub_pd(_mm_xor_pd(bhi, flip), ahi), vt));
+            let s = _mm_add_pd(_mm_mul_pd(llo, llo), _mm_mul_pd(lhi, lhi));
+            let n = _mm_add_sd(s, _mm_unpackhi_pd(s, s));
+            let mut out = [0.0f64; 4];
+            if in_range(_mm_cvtsd_f64(n)) {
+                let inv = _mm_div_sd(_mm_set_sd(1.0), _mm_sqrt_sd(n, n));
+                let inv = _mm_unpacklo_pd(inv, inv);
+                _mm_storeu_pd(out.as_mut_ptr(), _mm_mul_pd(llo, inv));
+                _mm_storeu_pd(out.as_mut_ptr().add(2), _mm_mul_pd(lhi, inv));
+            } else {
+                _mm_storeu_pd(out.as_mut_ptr(), llo);
+                _mm_storeu_pd(out.as_mut_ptr().add(2), lhi);
+                out = crate::Quaternion::from_array(out).normalize_rescaled().to_array();
+            }
+            out
+        }
+    }
+
+    /// Off x86-64: the reference.
+    #[cfg(not(target_arch = "x86_64"))]
+    #[inline(always)]
+    pub(crate) fn nlerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        nlerp_f64_ref(a, b, t)
+    }
+
+    #[cfg(test)]
+    mod tests {
+        /// The SSE2 kernel equals the reference bit for bit: flipped and unflipped pairs, ±0
+        /// dot products, tiny and huge norms (the cold path), NaN.
+        #[test]
+        fn nlerp_f64_matches_reference_bitwise() {
+            let mut state = 0x1234_5678_9abc_def1u64;
+            let mut next = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state
+            };
+            let (mut flipped, mut cold) = (0, 0);
+            for i in 0..200_000 {
+                let mut unit = || ((next() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+                let scale = match i % 10 {
+                    0 => 1e-160,
+                    1 => 3e150,
+                    _ => 1.0,
+                };
+                let mut a = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+                let mut b = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+                if i % 997 == 0 {
+                    a[1] = f64::NAN;
+                }
+                if i % 499 == 0 {
+                    a = [0.5; 4];
+                    b = [if i % 2 == 0 { -0.0 } else { 0.0 }; 4];
+                }
+                let t = unit() * 0.75 + 0.5;
+                let (got, want) = (super::nlerp_f64(a, b, t), super::nlerp_f64_ref(a, b, t));
+                let same = (0..4)
+                    .all(|k| got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan()));
+                assert!(same, "nlerp({a:?}, {b:?}, {t}): {got:?}, reference {want:?}");
+                let d = (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]);
+                flipped += d.is_sign_negative() as u32;
+                let e = if d.is_sign_negative() { b.map(|v| -v) } else { b };
+                let l: [f64; 4] = core::array::from_fn(|k| a[k] + (e[k] - a[k]) * t);
+                cold += !super::in_range(l.iter().map(|v| v * v).sum()) as u32;
+            }
+            assert!(flipped > 50_000 && cold > 20_000, "flipped {flipped}, cold {cold}: paths not exercised");
         }
     }
 }
