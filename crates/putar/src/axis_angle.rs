@@ -31,7 +31,7 @@ pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
     if !(h.abs() <= crate::simd::trig::LIMIT) {
         return None;
     }
-    Some(crate::simd::trig::sin_cos1::<{ crate::simd::trig::N_F32 }>(h))
+    Some(crate::simd::trig::sin_cos1(h))
 }
 
 /// (sin(angle/2), cos(angle/2)) for the axis rotations: [`half_sin_cos_f32`] rounded, or the
@@ -65,15 +65,12 @@ impl<T: Real> Quaternion<T> {
             axis.is_normalized() || !axis.is_finite(),
             "from_axis_angle: axis {axis:?} is not unit"
         );
-        if core::mem::size_of::<T>() == 4 {
-            let h = angle.to_f64() * 0.5; // exact
-            if h.abs() <= crate::simd::trig::LIMIT {
-                // f32: sine and cosine in f64, and each component rounded once from the f64
-                // product instead of rounding the sine first.
-                let q =
-                    crate::simd::trig::axis_angle_f32([axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()], h);
-                return Self::from_array(q.map(|v| T::from_f64(v as f64)));
-            }
+        // f32: sine and cosine in f64 (`simd::trig`), each component rounded once from the f64
+        // product instead of rounding the sine first. (|angle| ≤ 2·LIMIT is false for NaN, ±∞.)
+        if core::mem::size_of::<T>() == 4 && angle.abs() <= T::from_f64(2.0 * crate::simd::trig::LIMIT) {
+            let a = [axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()];
+            let q = crate::simd::trig::axis_angle_f32(a, angle.to_f32());
+            return Self::from_array(q.map(|v| T::from_f64(v as f64)));
         }
         let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_scalar_vector(c, axis * s)

@@ -338,22 +338,21 @@ impl<T: Real> Quaternion<T> {
         };
         let axes = (f0.0, f1.0, f2.0);
         if core::mem::size_of::<T>() == 4 {
-            // f32: the three half-angle sines and cosines in f64 (two lanes and one, one
-            // shared reduction scheme, no library call), the product in f64, one rounding.
-            use crate::simd::trig::{sin_cos1, sin_cos2, LIMIT, N_F32};
+            // f32: the three half-angle sines and cosines in f64 (`simd::trig`: two lanes and
+            // one, no library call; the library's f64 ones beyond its range, for NaN and ±∞),
+            // the product in f64, one rounding per component.
+            use crate::simd::trig::{sin_cos1, sin_cos2, LIMIT};
             let h = [f0.1.to_f64() * 0.5, f1.1.to_f64() * 0.5, f2.1.to_f64() * 0.5];
             // `&`, not `&&`: one test of three compares (false for NaN and ±∞).
-            if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
-                let (s, c) = sin_cos2::<N_F32>([h[0], h[1]]);
-                let (s2, c2) = sin_cos1::<N_F32>(h[2]);
-                let q = compose_axes::<f64>(axes, [(s[0], c[0]), (s[1], c[1]), (s2, c2)]);
-                return Self::from_xyzw(
-                    T::from_f64(q.x),
-                    T::from_f64(q.y),
-                    T::from_f64(q.z),
-                    T::from_f64(q.w),
-                );
-            }
+            let hs = if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
+                let (s, c) = sin_cos2([h[0], h[1]]);
+                let (s2, c2) = sin_cos1(h[2]);
+                [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
+            } else {
+                h.map(Real::sin_cos)
+            };
+            let q = compose_axes::<f64>(axes, hs);
+            return Self::from_xyzw(T::from_f64(q.x), T::from_f64(q.y), T::from_f64(q.z), T::from_f64(q.w));
         }
         let h = [(f0.1 * T::HALF).sin_cos(), (f1.1 * T::HALF).sin_cos(), (f2.1 * T::HALF).sin_cos()];
         compose_axes::<T>(axes, h)

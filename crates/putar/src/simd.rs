@@ -1102,81 +1102,57 @@ mod tests {
     }
 }
 
-/// Sine and cosine for the single-rotation constructors (`from_axis_angle`, `from_euler`):
-/// one Cody–Waite reduction by π/2 and Taylor polynomials, all in f64, two lanes at a time
-/// on x86-64 (SSE2) and the same operations in scalar code elsewhere, so the results are the
-/// same bits everywhere. A separate block: the kernels above are not touched.
+/// Sine and cosine for the f32 single-rotation constructors (`from_axis_angle`,
+/// `from_rotation_x/y/z`, `from_euler`), evaluated in f64 and meant to be rounded to f32: one
+/// Cody–Waite reduction by π (sin and cos of x − kπ are (−1)^k times those of x, so the
+/// quadrant is one sign, no lane swap) and fitted polynomials on [−π/2, π/2] by Estrin's
+/// scheme, two lanes at a time on x86-64 (SSE2) and the same operations in scalar code
+/// elsewhere, so the results are the same bits everywhere. A separate block: the kernels above
+/// are not touched.
 pub(crate) mod trig {
     /// Beyond this |x| (and for NaN or ±∞) callers use the library's sine and cosine: the
-    /// two-part reduction below keeps r accurate to about 1e-16 absolute up to here.
+    /// two-part reduction keeps r accurate to about 1e-16 absolute up to here.
     pub(crate) const LIMIT: f64 = 1.0e5;
-    /// 2/π.
-    const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
-    /// π/2 = HI + LO to about 1e-27: HI has 33 significant bits, so k·HI is exact for
-    /// |k| < 2^20 (the fdlibm split; published constants).
-    const PIO2_HI: f64 = 1.570_796_326_734_125_6;
-    const PIO2_LO: f64 = 6.077_100_506_506_192e-11;
-    /// 1.5·2^52: x·2/π + MAGIC rounds to an integer k (ties to even) held in the low mantissa
-    /// bits, for |x·2/π| < 2^51.
+    /// 1/π.
+    const FRAC_1_PI: f64 = core::f64::consts::FRAC_1_PI;
+    /// π = HI + LO to about 2e-27: HI has 33 significant bits, so k·HI is exact for
+    /// |k| < 2^20 (twice the fdlibm split of π/2; published constants).
+    const PI_HI: f64 = 2.0 * 1.570_796_326_734_125_6;
+    const PI_LO: f64 = 2.0 * 6.077_100_506_506_192e-11;
+    /// 1.5·2^52: x/π + MAGIC rounds to an integer k (ties to even) held in the low mantissa
+    /// bits (bit 0 of the pattern is k's parity), for |x/π| < 2^51.
     const MAGIC: f64 = 6_755_399_441_055_744.0;
 
-    /// (−1)^k / (2k+1)! for k = N..1: sin r = r + r·z·S(z), z = r² (highest degree first).
-    const fn sin_coeffs<const N: usize>() -> [f64; N] {
-        let mut out = [0.0; N];
-        let (mut k, mut fact) = (1, 1.0);
-        while k <= N {
-            fact *= (2 * k) as f64 * (2 * k + 1) as f64;
-            out[N - k] = if k % 2 == 1 { -1.0 / fact } else { 1.0 / fact };
-            k += 1;
-        }
-        out
-    }
-    /// (−1)^k / (2k)! for k = N+1..2: cos r = (1 − z/2) + z²·C(z) (highest degree first).
-    const fn cos_coeffs<const N: usize>() -> [f64; N] {
-        let mut out = [0.0; N];
-        let (mut k, mut fact) = (2, 2.0);
-        while k <= N + 1 {
-            fact *= (2 * k - 1) as f64 * (2 * k) as f64;
-            out[N + 1 - k] = if k % 2 == 1 { -1.0 / fact } else { 1.0 / fact };
-            k += 1;
-        }
-        out
-    }
-
-    /// Terms for results rounded to f32.
-    pub(crate) const N_F32: usize = 4;
-    /// Terms for f64 results (Taylor): the first omitted terms (r¹⁹/19!, r²⁰/20!) are below
-    /// 1e-19 on |r| ≤ π/4.
-    pub(crate) const N_F64: usize = 8;
-    /// S(z) for f32 results, fitted here (least squares reweighted toward equal ripple, the
-    /// relative error of the sine on |r| ≤ π/4 below 6e-12, far under f32's half ulp).
-    const SIN_F32: [f64; N_F32] = [
-        2.718_114_100_978_998_3e-6,
-        -1.983_931_148_534_969_6e-4,
-        8.333_329_302_424_572e-3,
-        -0.166_666_666_407_764_17,
+    /// Terms per polynomial.
+    const N: usize = 6;
+    /// sin r = r + r·z·S(z), z = r², |r| ≤ π/2: S fitted here (least squares reweighted toward
+    /// equal ripple), relative error of the sine below 7e-14; highest degree first.
+    const SIN: [f64; N] = [
+        1.540_952_687_904_159_2e-10,
+        -2.503_019_684_398_484_2e-8,
+        2.755_695_311_178_471_7e-6,
+        -1.984_126_672_973_145_4e-4,
+        8.333_333_321_087_46e-3,
+        -0.166_666_666_665_046_5,
     ];
-    /// C(z) for f32 results, fitted the same way (relative error of the cosine below 2e-13).
-    const COS_F32: [f64; N_F32] = [
-        -2.720_568_332_561_376_4e-7,
-        2.479_945_929_320_494_4e-5,
-        -1.388_888_349_678_981_5e-3,
-        4.166_666_661_945_28e-2,
+    /// cos r = (1 − z/2) + z²·C(z): C fitted the same way to the absolute error (the cosine
+    /// goes to 0 at π/2), below 5e-15. For f32 results that is below 0.05 ulp wherever the
+    /// cosine is above 1e-6; below, only the absolute bound holds, which as a rotation error
+    /// is under 1e-14 rad.
+    const COS: [f64; N] = [
+        -1.102_877_805_864_236_9e-11,
+        2.086_023_950_689_825_4e-9,
+        -2.755_700_577_072_640_6e-7,
+        2.480_158_416_238_257_8e-5,
+        -1.388_888_887_345_301_2e-3,
+        4.166_666_666_638_355e-2,
     ];
-    const SIN_F64: [f64; N_F64] = sin_coeffs::<N_F64>();
-    const COS_F64: [f64; N_F64] = cos_coeffs::<N_F64>();
 
     /// c[N−1] + c[N−2]·z + … (coefficients highest degree first) by Estrin's scheme: pairs
-    /// joined with z, then z², …: a dependency chain about log₂ N multiply–adds long instead
-    /// of N (the single-rotation loops are bound by it). One operation order for the scalar
-    /// reference and the SIMD forms.
+    /// joined with z, then z², …, fewer dependent steps than Horner's. One operation order
+    /// for the scalar reference and the SIMD forms.
     #[inline(always)]
-    fn estrin<V: Copy, const N: usize>(
-        z: V,
-        c: [V; N],
-        add: impl Fn(V, V) -> V,
-        mul: impl Fn(V, V) -> V,
-    ) -> V {
+    fn estrin<V: Copy>(z: V, c: [V; N], add: impl Fn(V, V) -> V, mul: impl Fn(V, V) -> V) -> V {
         let mut v: [V; N] = core::array::from_fn(|i| c[N - 1 - i]);
         let (mut n, mut p) = (N, z);
         while n > 1 {
@@ -1193,187 +1169,142 @@ pub(crate) mod trig {
         v[0]
     }
 
-    /// The coefficient pairs (sin, cos) of the `N`-term set.
-    #[inline(always)]
-    fn coeffs<const N: usize>() -> ([f64; N], [f64; N]) {
-        let mut s = [0.0; N];
-        let mut c = [0.0; N];
-        if N == N_F32 {
-            s.copy_from_slice(&SIN_F32);
-            c.copy_from_slice(&COS_F32);
-        } else {
-            s.copy_from_slice(&SIN_F64[N_F64 - N..]);
-            c.copy_from_slice(&COS_F64[N_F64 - N..]);
-        }
-        (s, c)
-    }
-
-    /// The scalar reference: (sin x, cos x) for |x| ≤ [`LIMIT`]. k = round(x·2/π),
-    /// r = (x − k·HI) − k·LO (the first step exact), the polynomials on r, then the quadrant:
-    /// k mod 4 = 0, 1, 2, 3 gives (s, c), (c, −s), (−s, −c), (−c, s).
+    /// The scalar reference: (sin x, cos x) for |x| ≤ [`LIMIT`]. k = round(x/π),
+    /// r = (x − k·HI) − k·LO (the first step exact), s = r + r·z·S(z) with the sign of r (also
+    /// for −0), c = (1 − z/2) + z²·C(z), both negated for odd k.
     #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
     #[inline(always)]
-    pub(crate) fn sin_cos_ref<const N: usize>(x: f64) -> (f64, f64) {
-        let (sc, cc) = coeffs::<N>();
-        let t = x * FRAC_2_PI + MAGIC;
+    pub(crate) fn sin_cos_ref(x: f64) -> (f64, f64) {
+        let t = x * FRAC_1_PI + MAGIC;
         let k = t - MAGIC;
-        let q = t.to_bits();
-        let r = (x - k * PIO2_HI) - k * PIO2_LO;
+        let r = (x - k * PI_HI) - k * PI_LO;
         let z = r * r;
-        let ps = estrin(z, sc, |a, b| a + b, |a, b| a * b);
-        let pc = estrin(z, cc, |a, b| a + b, |a, b| a * b);
-        // sin r has the sign of r, also for r = −0 (where the sum alone gives +0).
-        let s = f64::from_bits((r + (r * z) * ps).to_bits() | (r.to_bits() & (1 << 63)));
+        let ps = estrin(z, SIN, |a, b| a + b, |a, b| a * b);
+        let pc = estrin(z, COS, |a, b| a + b, |a, b| a * b);
+        let sign = 1u64 << 63;
+        let s = f64::from_bits((r + (r * z) * ps).to_bits() | (r.to_bits() & sign));
         let c = (1.0 - 0.5 * z) + (z * z) * pc;
-        let (s, c) = if q & 1 == 1 { (c, s) } else { (s, c) };
-        let sin_sign = (q << 62) & (1 << 63);
-        let cos_sign = (q.wrapping_add(1) << 62) & (1 << 63);
-        (f64::from_bits(s.to_bits() ^ sin_sign), f64::from_bits(c.to_bits() ^ cos_sign))
+        let flip = t.to_bits() << 63;
+        (f64::from_bits(s.to_bits() ^ flip), f64::from_bits(c.to_bits() ^ flip))
     }
 
     /// (sin, cos) of two arguments at once, each |x| ≤ [`LIMIT`]: the reference's operations
     /// lane for lane.
     #[inline(always)]
-    pub(crate) fn sin_cos2<const N: usize>(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    pub(crate) fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers and the two
-        // stores write the 16 bytes of `s` and of `c` (unaligned).
+        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers, the load reads
+        // the 16 bytes of `x` and the two stores write the 16 bytes of `s` and of `c`.
         unsafe {
             use core::arch::x86_64::*;
-            let (sv, cv) = sin_cos_pd::<N>(_mm_loadu_pd(x.as_ptr()));
-            let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
-            _mm_storeu_pd(s.as_mut_ptr(), sv);
-            _mm_storeu_pd(c.as_mut_ptr(), cv);
-            (s, c)
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            let (a, b) = (sin_cos_ref::<N>(x[0]), sin_cos_ref::<N>(x[1]));
-            ([a.0, b.0], [a.1, b.1])
-        }
-    }
-
-    /// [`sin_cos2`] on a register.
-    #[cfg(target_arch = "x86_64")]
-    #[inline(always)]
-    pub(crate) fn sin_cos_pd<const N: usize>(
-        x: core::arch::x86_64::__m128d,
-    ) -> (core::arch::x86_64::__m128d, core::arch::x86_64::__m128d) {
-        // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
-        unsafe {
-            use core::arch::x86_64::*;
-            let (sc, cc) = coeffs::<N>();
+            let x = _mm_loadu_pd(x.as_ptr());
             let magic = _mm_set1_pd(MAGIC);
-            let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(FRAC_2_PI)), magic);
+            let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(FRAC_1_PI)), magic);
             let k = _mm_sub_pd(t, magic);
             let r = _mm_sub_pd(
-                _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(PIO2_HI))),
-                _mm_mul_pd(k, _mm_set1_pd(PIO2_LO)),
+                _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(PI_HI))),
+                _mm_mul_pd(k, _mm_set1_pd(PI_LO)),
             );
             let z = _mm_mul_pd(r, r);
             let add = |a, b| _mm_add_pd(a, b);
             let mul = |a, b| _mm_mul_pd(a, b);
-            let ps = estrin(z, sc.map(|c| _mm_set1_pd(c)), add, mul);
-            let pc = estrin(z, cc.map(|c| _mm_set1_pd(c)), add, mul);
+            let ps = estrin(z, SIN.map(|c| _mm_set1_pd(c)), add, mul);
+            let pc = estrin(z, COS.map(|c| _mm_set1_pd(c)), add, mul);
             let sign = _mm_set1_pd(-0.0);
             // sin r has the sign of r, also for r = −0 (where the sum alone gives +0).
-            let s = _mm_or_pd(_mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), ps)), _mm_and_pd(r, sign));
-            let c = _mm_add_pd(
+            let sv = _mm_or_pd(_mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), ps)), _mm_and_pd(r, sign));
+            let cv = _mm_add_pd(
                 _mm_sub_pd(_mm_set1_pd(1.0), _mm_mul_pd(_mm_set1_pd(0.5), z)),
                 _mm_mul_pd(_mm_mul_pd(z, z), pc),
             );
-            // Quadrant bits from k's low bits in t: odd k swaps, bit 1 of k (of k + 1) is the
-            // sign of the sine (cosine).
-            let q = _mm_castpd_si128(t);
-            let one = _mm_set1_epi64x(1);
-            let odd = _mm_cmpeq_epi32(_mm_and_si128(q, one), one);
-            let odd = _mm_castsi128_pd(_mm_shuffle_epi32::<0b10_10_00_00>(odd));
-            let sin_sign = _mm_and_pd(_mm_castsi128_pd(_mm_slli_epi64::<62>(q)), sign);
-            let cos_sign = _mm_and_pd(_mm_castsi128_pd(_mm_slli_epi64::<62>(_mm_add_epi64(q, one))), sign);
-            let d = _mm_and_pd(odd, _mm_xor_pd(s, c));
-            (_mm_xor_pd(_mm_xor_pd(s, d), sin_sign), _mm_xor_pd(_mm_xor_pd(c, d), cos_sign))
+            // Odd k: bit 0 of t's pattern, moved to the sign bit.
+            let flip = _mm_castsi128_pd(_mm_slli_epi64::<63>(_mm_castpd_si128(t)));
+            let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
+            _mm_storeu_pd(s.as_mut_ptr(), _mm_xor_pd(sv, flip));
+            _mm_storeu_pd(c.as_mut_ptr(), _mm_xor_pd(cv, flip));
+            (s, c)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let (a, b) = (sin_cos_ref(x[0]), sin_cos_ref(x[1]));
+            ([a.0, b.0], [a.1, b.1])
         }
     }
 
     /// (sin x, cos x) of one argument, |x| ≤ [`LIMIT`]: the same bits as the reference.
     #[inline(always)]
-    pub(crate) fn sin_cos1<const N: usize>(x: f64) -> (f64, f64) {
+    pub(crate) fn sin_cos1(x: f64) -> (f64, f64) {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers and the store
         // writes the 16 bytes of `out` (unaligned).
         unsafe {
             use core::arch::x86_64::*;
             let mut out = [0.0; 2];
-            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd::<N>(x));
+            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd(x));
             (out[0], out[1])
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
-            sin_cos_ref::<N>(x)
+            sin_cos_ref(x)
         }
     }
 
     /// (sin x, cos x) in the two lanes of one register: the reduction in scalar, then both
-    /// polynomials as one Horner chain on (sine, cosine) coefficient pairs, then the quadrant
-    /// as a lane swap and two sign bits. The reference's operations lane for lane.
+    /// polynomials as one Estrin evaluation on (sine, cosine) coefficient pairs, then one
+    /// sign for both. The reference's operations lane for lane.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub(crate) fn sin_cos1_pd<const N: usize>(x: f64) -> core::arch::x86_64::__m128d {
+    pub(crate) fn sin_cos1_pd(x: f64) -> core::arch::x86_64::__m128d {
         // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
         unsafe {
             use core::arch::x86_64::*;
-            let (sc, cc) = coeffs::<N>();
             let x = _mm_set_sd(x);
             let magic = _mm_set_sd(MAGIC);
-            let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(FRAC_2_PI)), magic);
+            let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(FRAC_1_PI)), magic);
             let k = _mm_sub_sd(t, magic);
-            let r = _mm_sub_sd(
-                _mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(PIO2_HI))),
-                _mm_mul_sd(k, _mm_set_sd(PIO2_LO)),
-            );
+            let r =
+                _mm_sub_sd(_mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(PI_HI))), _mm_mul_sd(k, _mm_set_sd(PI_LO)));
             let z = _mm_mul_sd(r, r);
             let zz = _mm_unpacklo_pd(z, z);
             // (r, 1 − z/2) + (r·z, z·z)·(S(z), C(z)).
             let a = _mm_unpacklo_pd(r, _mm_sub_sd(_mm_set_sd(1.0), _mm_mul_sd(_mm_set_sd(0.5), z)));
             let b = _mm_mul_pd(_mm_unpacklo_pd(r, z), zz);
-            let pairs: [__m128d; N] = core::array::from_fn(|i| _mm_set_pd(cc[i], sc[i]));
+            let pairs: [__m128d; N] = core::array::from_fn(|i| _mm_set_pd(COS[i], SIN[i]));
             let p = estrin(zz, pairs, |a, b| _mm_add_pd(a, b), |a, b| _mm_mul_pd(a, b));
             let v = _mm_add_pd(a, _mm_mul_pd(b, p));
             // The sine takes the sign of r (also −0); lane 1 of the mask is clear.
             let v = _mm_or_pd(v, _mm_and_pd(a, _mm_set_pd(0.0, -0.0)));
-            // Quadrant: odd k swaps the lanes; bit 1 of (k, k + 1) is the sign of (sin, cos).
-            let q = _mm_castpd_si128(_mm_unpacklo_pd(t, t));
-            let one = _mm_set1_epi64x(1);
-            let odd = _mm_cmpeq_epi32(_mm_and_si128(q, one), one);
-            let odd = _mm_castsi128_pd(_mm_shuffle_epi32::<0b10_10_00_00>(odd));
-            let signs = _mm_slli_epi64::<62>(_mm_add_epi64(q, _mm_set_epi64x(1, 0)));
-            let signs = _mm_and_pd(_mm_castsi128_pd(signs), _mm_set1_pd(-0.0));
-            let v = _mm_xor_pd(v, _mm_and_pd(odd, _mm_xor_pd(v, _mm_shuffle_pd::<0b01>(v, v))));
-            _mm_xor_pd(v, signs)
+            // Odd k negates both: bit 0 of t's pattern, moved to the sign bit of both lanes.
+            let flip = _mm_slli_epi64::<63>(_mm_castpd_si128(_mm_unpacklo_pd(t, t)));
+            _mm_xor_pd(v, _mm_castsi128_pd(flip))
         }
     }
 
-    /// The f32 axis–angle quaternion (a·sin h, cos h) for |h| ≤ [`LIMIT`], every component
-    /// rounded once from f64 (the f32 axis times the f64 sine is exact before that rounding
-    /// but for one f64 rounding).
+    /// The f32 axis–angle quaternion (a·sin h, cos h), h = angle/2, for |h| ≤ [`LIMIT`],
+    /// every component rounded once from f64 (the f32 axis times the f64 sine is exact before
+    /// that rounding but for one f64 rounding).
     #[inline(always)]
-    pub(crate) fn axis_angle_f32(a: [f32; 3], h: f64) -> [f32; 4] {
+    pub(crate) fn axis_angle_f32(a: [f32; 3], angle: f32) -> [f32; 4] {
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: SSE2 is x86-64 baseline; the load reads the 8 bytes of a[0..2], the store
-        // writes the 16 bytes of `out` (both unaligned).
+        // SAFETY: SSE2 is x86-64 baseline; the loads read the 8 bytes of a[0..2] and the 4 of
+        // a[2], the store writes the 16 bytes of `out` (all unaligned).
         unsafe {
             use core::arch::x86_64::*;
-            let sc = sin_cos1_pd::<N_F32>(h);
+            // Whole-register conversions (cvtps2pd), not cvtss2sd, whose partial write would
+            // make each call wait for the previous user of the destination register.
+            let h = _mm_mul_sd(_mm_cvtps_pd(_mm_set_ss(angle)), _mm_set_sd(0.5));
+            let sc = sin_cos1_pd(_mm_cvtsd_f64(h));
             let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
             let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(sc, sc));
-            let hi = _mm_mul_pd(_mm_set_pd(1.0, a[2] as f64), sc);
+            let hi = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(1.0)));
+            let hi = _mm_mul_pd(hi, sc);
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
             out
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
-            let (s, c) = sin_cos_ref::<N_F32>(h);
+            let (s, c) = sin_cos_ref(angle as f64 * 0.5);
             [(a[0] as f64 * s) as f32, (a[1] as f64 * s) as f32, (a[2] as f64 * s) as f32, c as f32]
         }
     }
@@ -1390,7 +1321,7 @@ pub(crate) mod trig {
         }
 
         /// Arguments across the fast range: uniform in ±4, ±100 and ±LIMIT, near multiples of
-        /// π/4 (the quadrant edges), tiny and signed zeros.
+        /// π/4 (where k changes and where the cosine or sine vanishes), tiny and signed zeros.
         fn args(seed: u64, n: usize) -> Vec<f64> {
             let mut st = seed;
             (0..n)
@@ -1401,9 +1332,8 @@ pub(crate) mod trig {
                         1 => u * 100.0,
                         2 => u * LIMIT,
                         3 => {
-                            (next(&mut st) % 64) as f64 * core::f64::consts::FRAC_PI_4
-                                - 8.0 * core::f64::consts::PI
-                                + u * 1e-9
+                            let m = (next(&mut st) % 64) as f64;
+                            m * core::f64::consts::FRAC_PI_4 - 8.0 * core::f64::consts::PI + u * 1e-9
                         }
                         4 => u * 1e-8,
                         _ => [0.0, -0.0, 1.0, -1.0][i / 6 % 4],
@@ -1412,62 +1342,64 @@ pub(crate) mod trig {
                 .collect()
         }
 
-        /// The SIMD form equals the scalar reference bit for bit.
+        /// The SIMD forms equal the scalar reference bit for bit, and so does the f32
+        /// axis–angle kernel.
         #[test]
-        fn sin_cos2_matches_reference_bitwise() {
+        fn simd_forms_match_reference_bitwise() {
             let a = args(0x9e37_79b9_7f4a_7c15, 200_000);
             for p in a.chunks_exact(2) {
-                let (s, c) = sin_cos2::<N_F64>([p[0], p[1]]);
-                let (s32, c32) = sin_cos2::<N_F32>([p[0], p[1]]);
+                let (s, c) = sin_cos2([p[0], p[1]]);
                 for j in 0..2 {
-                    let (rs, rc) = sin_cos_ref::<N_F64>(p[j]);
+                    let (rs, rc) = sin_cos_ref(p[j]);
                     assert_eq!(
                         (s[j].to_bits(), c[j].to_bits()),
                         (rs.to_bits(), rc.to_bits()),
                         "x = {:e}",
                         p[j]
                     );
-                    let (rs, rc) = sin_cos_ref::<N_F32>(p[j]);
-                    assert_eq!(
-                        (s32[j].to_bits(), c32[j].to_bits()),
-                        (rs.to_bits(), rc.to_bits()),
-                        "x = {:e}",
-                        p[j]
-                    );
-                    let (s1, c1) = sin_cos1::<N_F32>(p[j]);
-                    assert_eq!((s1.to_bits(), c1.to_bits()), (rs.to_bits(), rc.to_bits()), "x = {:e}", p[j]);
-                    let (rs, rc) = sin_cos_ref::<N_F64>(p[j]);
-                    let (s1, c1) = sin_cos1::<N_F64>(p[j]);
+                    let (s1, c1) = sin_cos1(p[j]);
                     assert_eq!((s1.to_bits(), c1.to_bits()), (rs.to_bits(), rc.to_bits()), "x = {:e}", p[j]);
                 }
+                let axis = [p[1] as f32 * 0.25, -0.5, 0.75];
+                let angle = p[0] as f32;
+                let got = axis_angle_f32(axis, angle);
+                let (rs, rc) = sin_cos_ref(angle as f64 * 0.5);
+                let want =
+                    [axis[0] as f64 * rs, axis[1] as f64 * rs, axis[2] as f64 * rs, rc].map(|v| v as f32);
+                assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "x = {:e}", p[0]);
             }
         }
 
-        /// Against the library: the f64 set within 1.5 ulp of |result| + 1e-16 absolute
-        /// (the library's own error is up to 1 ulp), the f32 set within 2e-11; rounded to f32,
-        /// the f32 set differs from the library's value rounded to f32 by at most 1 ulp, and
-        /// that rarely.
+        /// Against the library's f64 sine and cosine: within 1e-13 absolute; the sine within
+        /// 2e-13 relative everywhere, the cosine where it is above 0.05 (near its zeros, at
+        /// arguments near odd multiples of π/2, only the absolute bound holds: the rotation is
+        /// then still within 1e-14 rad). Rounded to f32, results above 1e-6 are at most 1 ulp
+        /// from the library's value rounded to f32, and that rarely (a tie decided by either
+        /// error).
         #[test]
         fn sin_cos_match_library() {
             let a = args(0x2545_f491_4f6c_dd1d, 600_000);
             let mut differ = 0;
             for &x in &a {
-                let (ls, lc) = (x.sin(), x.cos());
-                let (s, c) = sin_cos_ref::<N_F64>(x);
-                for (got, want) in [(s, ls), (c, lc)] {
-                    let tol = 1.5 * f64::EPSILON * want.abs() + 1e-16;
-                    assert!((got - want).abs() <= tol, "x = {x:e}: {got:e}, library {want:e}");
-                }
-                let (s, c) = sin_cos_ref::<N_F32>(x);
-                for (got, want) in [(s, ls), (c, lc)] {
-                    assert!((got - want).abs() <= 2e-11, "x = {x:e}: {got:e}, library {want:e}");
-                    let ulps = ((got as f32).to_bits() as i64 - (want as f32).to_bits() as i64).abs();
-                    assert!(ulps <= 1 || (want as f32) == 0.0, "x = {x:e}: {got:e}, library {want:e}");
-                    differ += (ulps != 0) as u32;
+                let (s, c) = sin_cos_ref(x);
+                for (k, got, want) in [(0, s, x.sin()), (1, c, x.cos())] {
+                    let err = (got - want).abs();
+                    assert!(err <= 1e-13, "x = {x:e}: {got:e}, library {want:e}");
+                    if k == 0 || want.abs() > 0.05 {
+                        // The floor: the reduction's own error, about 1e-25·|k| (f64 arguments
+                        // can lie closer to a multiple of π than f32 ones).
+                        assert!(err <= 2e-13 * want.abs() + 1e-20, "x = {x:e}: {got:e}, library {want:e}");
+                    }
+                    if want.abs() > 1e-6 {
+                        let ulps = ((got as f32).to_bits() as i64 - (want as f32).to_bits() as i64).abs();
+                        assert!(ulps <= 1, "x = {x:e}: {got:e}, library {want:e}");
+                        differ += (ulps != 0) as u32;
+                    }
                 }
             }
             assert!(differ < 100, "{differ} results differ from the library's by an f32 ulp");
-            assert_eq!(sin_cos_ref::<N_F64>(-0.0).0.to_bits(), (-0.0f64).to_bits());
+            assert_eq!(sin_cos_ref(-0.0).0.to_bits(), (-0.0f64).to_bits());
+            assert_eq!(sin_cos1(-0.0).0.to_bits(), (-0.0f64).to_bits());
         }
     }
 }
