@@ -1290,14 +1290,15 @@ pub(crate) mod trig {
         // a[2], the store writes the 16 bytes of `out` (all unaligned).
         unsafe {
             use core::arch::x86_64::*;
-            // Whole-register conversions (cvtps2pd), not cvtss2sd, whose partial write would
-            // make each call wait for the previous user of the destination register.
-            let h = _mm_mul_sd(_mm_cvtps_pd(_mm_set_ss(angle)), _mm_set_sd(0.5));
+            // (a_z, angle) converted as one whole-register cvtps2pd (a cvtss2sd of the angle
+            // would merge into its destination register: a false dependency).
+            let za = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(angle)));
+            let h = _mm_mul_pd(_mm_unpackhi_pd(za, za), _mm_set1_pd(0.5));
             let sc = sin_cos1_pd(_mm_cvtsd_f64(h));
             let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
             let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(sc, sc));
-            let hi = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(1.0)));
-            let hi = _mm_mul_pd(hi, sc);
+            // (a_z, 1)·(sin, cos).
+            let hi = _mm_mul_pd(_mm_move_sd(_mm_set1_pd(1.0), za), sc);
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
             out
