@@ -19,9 +19,9 @@ fn half_angle<T: Real>(n: T, w: T) -> T {
 }
 
 /// sin and cos of angle/2 in f64 for `f32` (`None` for `f64`, and for |angle/2| beyond the
-/// polynomial's range, NaN or ±∞: then the library's `sin_cos`). The f32 library call costs
-/// more than the whole polynomial in f64 (`simd::trig`), whose results rounded to f32 are
-/// the correctly rounded sine and cosine but in rare ties.
+/// polynomial's range, NaN or ±∞: then the library's `sin_cos`), from `simd::trig`: no
+/// library call, and rounded to f32 within 1 ulp of the library's (equal but for rare ties)
+/// wherever the value is above 1e-6, within 5e-15 absolute below.
 #[inline(always)]
 pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
     if core::mem::size_of::<T>() != 4 {
