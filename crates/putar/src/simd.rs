@@ -537,9 +537,10 @@ impl SingleOps for f64 {
     fn normalize_in_range(q: [f64; 4]) -> Option<[f64; 4]> {
         Some(quat_normalize_f64(q))
     }
+    /// See `nlerp64::nlerp_f64` (branch-free hemisphere choice).
     #[inline(always)]
     fn nlerp(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
-        crate::quat::nlerp_scalar(a, b, t)
+        nlerp64::nlerp_f64(a, b, t)
     }
     #[inline(always)]
     fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
@@ -1279,6 +1280,538 @@ mod tests {
             let simd = <f32 as SingleOps>::hamilton_product(a, b);
             let scalar = hamilton_product_scalar(a, b);
             assert!(same_bits(simd, scalar), "{a:?} * {b:?} gave {simd:?}, scalar {scalar:?}");
+        }
+    }
+}
+
+/// Sine and cosine for the f32 single-rotation constructors (`from_axis_angle`,
+/// `from_rotation_x/y/z`, `from_euler`), evaluated in f64 and meant to be rounded to f32: one
+/// Cody–Waite reduction by π (sin and cos of x − kπ are (−1)^k times those of x, so the
+/// quadrant is one sign, no lane swap) and fitted polynomials on [−π/2, π/2] by Estrin's
+/// scheme, two lanes at a time on x86-64 (SSE2) and the same operations in scalar code
+/// elsewhere, so the results are the same bits everywhere. A separate block: the kernels above
+/// are not touched.
+pub(crate) mod trig {
+    /// Beyond this |x| (and for NaN or ±∞) callers use the library's sine and cosine: the
+    /// two-part reduction keeps r accurate to about 1e-16 absolute up to here.
+    pub(crate) const LIMIT: f64 = 1.0e5;
+    /// 1/π.
+    const FRAC_1_PI: f64 = core::f64::consts::FRAC_1_PI;
+    /// π = HI + LO to about 2e-27: HI has 33 significant bits, so k·HI is exact for
+    /// |k| < 2^20 (twice the fdlibm split of π/2; published constants).
+    const PI_HI: f64 = 2.0 * 1.570_796_326_734_125_6;
+    const PI_LO: f64 = 2.0 * 6.077_100_506_506_192e-11;
+    /// 1.5·2^52: x/π + MAGIC rounds to an integer k (ties to even) held in the low mantissa
+    /// bits (bit 0 of the pattern is k's parity), for |x/π| < 2^51.
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+
+    /// Terms per polynomial.
+    const N: usize = 6;
+    /// sin r = r + r·z·S(z), z = r², |r| ≤ π/2: S fitted here (least squares reweighted toward
+    /// equal ripple), relative error of the sine below 7e-14; highest degree first.
+    const SIN: [f64; N] = [
+        1.540_952_687_904_159_2e-10,
+        -2.503_019_684_398_484_2e-8,
+        2.755_695_311_178_471_7e-6,
+        -1.984_126_672_973_145_4e-4,
+        8.333_333_321_087_46e-3,
+        -0.166_666_666_665_046_5,
+    ];
+    /// cos r = (1 − z/2) + z²·C(z): C fitted the same way to the absolute error (the cosine
+    /// goes to 0 at π/2), below 5e-15. For f32 results that is below 0.05 ulp wherever the
+    /// cosine is above 1e-6; below, only the absolute bound holds, which as a rotation error
+    /// is under 1e-14 rad.
+    const COS: [f64; N] = [
+        -1.102_877_805_864_236_9e-11,
+        2.086_023_950_689_825_4e-9,
+        -2.755_700_577_072_640_6e-7,
+        2.480_158_416_238_257_8e-5,
+        -1.388_888_887_345_301_2e-3,
+        4.166_666_666_638_355e-2,
+    ];
+
+    /// c[N−1] + c[N−2]·z + … (coefficients highest degree first) by Estrin's scheme: pairs
+    /// joined with z, then z², …, fewer dependent steps than Horner's. One operation order
+    /// for the scalar reference and the SIMD forms.
+    #[inline(always)]
+    fn estrin<V: Copy>(z: V, c: [V; N], add: impl Fn(V, V) -> V, mul: impl Fn(V, V) -> V) -> V {
+        let mut v: [V; N] = core::array::from_fn(|i| c[N - 1 - i]);
+        let (mut n, mut p) = (N, z);
+        while n > 1 {
+            let half = n / 2;
+            for i in 0..half {
+                v[i] = add(v[2 * i], mul(p, v[2 * i + 1]));
+            }
+            if n % 2 == 1 {
+                v[half] = v[n - 1];
+            }
+            n = half + n % 2;
+            p = mul(p, p);
+        }
+        v[0]
+    }
+
+    /// The scalar reference: (sin x, cos x) for |x| ≤ [`LIMIT`]. k = round(x/π),
+    /// r = (x − k·HI) − k·LO (the first step exact), s = r + r·z·S(z) with the sign of r (also
+    /// for −0), c = (1 − z/2) + z²·C(z), both negated for odd k.
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    pub(crate) fn sin_cos_ref(x: f64) -> (f64, f64) {
+        let t = x * FRAC_1_PI + MAGIC;
+        let k = t - MAGIC;
+        let r = (x - k * PI_HI) - k * PI_LO;
+        let z = r * r;
+        let ps = estrin(z, SIN, |a, b| a + b, |a, b| a * b);
+        let pc = estrin(z, COS, |a, b| a + b, |a, b| a * b);
+        let sign = 1u64 << 63;
+        let s = f64::from_bits((r + (r * z) * ps).to_bits() | (r.to_bits() & sign));
+        let c = (1.0 - 0.5 * z) + (z * z) * pc;
+        let flip = t.to_bits() << 63;
+        (f64::from_bits(s.to_bits() ^ flip), f64::from_bits(c.to_bits() ^ flip))
+    }
+
+    /// (sin, cos) of two arguments at once, each |x| ≤ [`LIMIT`]: the reference's operations
+    /// lane for lane.
+    #[inline(always)]
+    pub(crate) fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers, the load reads
+        // the 16 bytes of `x` and the two stores write the 16 bytes of `s` and of `c`.
+        unsafe {
+            use core::arch::x86_64::*;
+            let x = _mm_loadu_pd(x.as_ptr());
+            let magic = _mm_set1_pd(MAGIC);
+            let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(FRAC_1_PI)), magic);
+            let k = _mm_sub_pd(t, magic);
+            let r = _mm_sub_pd(
+                _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(PI_HI))),
+                _mm_mul_pd(k, _mm_set1_pd(PI_LO)),
+            );
+            let z = _mm_mul_pd(r, r);
+            let add = |a, b| _mm_add_pd(a, b);
+            let mul = |a, b| _mm_mul_pd(a, b);
+            let ps = estrin(z, SIN.map(|c| _mm_set1_pd(c)), add, mul);
+            let pc = estrin(z, COS.map(|c| _mm_set1_pd(c)), add, mul);
+            let sign = _mm_set1_pd(-0.0);
+            // sin r has the sign of r, also for r = −0 (where the sum alone gives +0).
+            let sv = _mm_or_pd(_mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), ps)), _mm_and_pd(r, sign));
+            let cv = _mm_add_pd(
+                _mm_sub_pd(_mm_set1_pd(1.0), _mm_mul_pd(_mm_set1_pd(0.5), z)),
+                _mm_mul_pd(_mm_mul_pd(z, z), pc),
+            );
+            // Odd k: bit 0 of t's pattern, moved to the sign bit.
+            let flip = _mm_castsi128_pd(_mm_slli_epi64::<63>(_mm_castpd_si128(t)));
+            let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
+            _mm_storeu_pd(s.as_mut_ptr(), _mm_xor_pd(sv, flip));
+            _mm_storeu_pd(c.as_mut_ptr(), _mm_xor_pd(cv, flip));
+            (s, c)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let (a, b) = (sin_cos_ref(x[0]), sin_cos_ref(x[1]));
+            ([a.0, b.0], [a.1, b.1])
+        }
+    }
+
+    /// (sin x, cos x) of one argument, |x| ≤ [`LIMIT`]: the same bits as the reference.
+    #[inline(always)]
+    pub(crate) fn sin_cos1(x: f64) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers and the store
+        // writes the 16 bytes of `out` (unaligned).
+        unsafe {
+            use core::arch::x86_64::*;
+            let mut out = [0.0; 2];
+            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd(x));
+            (out[0], out[1])
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            sin_cos_ref(x)
+        }
+    }
+
+    /// (sin x, cos x) in the two lanes of one register: the reduction in scalar, then both
+    /// polynomials as one Estrin evaluation on (sine, cosine) coefficient pairs, then one
+    /// sign for both. The reference's operations lane for lane.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn sin_cos1_pd(x: f64) -> core::arch::x86_64::__m128d {
+        // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+        unsafe {
+            use core::arch::x86_64::*;
+            let x = _mm_set_sd(x);
+            let magic = _mm_set_sd(MAGIC);
+            let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(FRAC_1_PI)), magic);
+            let k = _mm_sub_sd(t, magic);
+            let r =
+                _mm_sub_sd(_mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(PI_HI))), _mm_mul_sd(k, _mm_set_sd(PI_LO)));
+            let z = _mm_mul_sd(r, r);
+            let zz = _mm_unpacklo_pd(z, z);
+            // (r, 1 − z/2) + (r·z, z·z)·(S(z), C(z)).
+            let a = _mm_unpacklo_pd(r, _mm_sub_sd(_mm_set_sd(1.0), _mm_mul_sd(_mm_set_sd(0.5), z)));
+            let b = _mm_mul_pd(_mm_unpacklo_pd(r, z), zz);
+            let pairs: [__m128d; N] = core::array::from_fn(|i| _mm_set_pd(COS[i], SIN[i]));
+            let p = estrin(zz, pairs, |a, b| _mm_add_pd(a, b), |a, b| _mm_mul_pd(a, b));
+            let v = _mm_add_pd(a, _mm_mul_pd(b, p));
+            // The sine takes the sign of r (also −0); lane 1 of the mask is clear.
+            let v = _mm_or_pd(v, _mm_and_pd(a, _mm_set_pd(0.0, -0.0)));
+            // Odd k negates both: bit 0 of t's pattern, moved to the sign bit of both lanes.
+            let flip = _mm_slli_epi64::<63>(_mm_castpd_si128(_mm_unpacklo_pd(t, t)));
+            _mm_xor_pd(v, _mm_castsi128_pd(flip))
+        }
+    }
+
+    /// The f32 axis–angle quaternion (a·sin h, cos h), h = angle/2, for |h| ≤ [`LIMIT`],
+    /// every component rounded once from f64 (the f32 axis times the f64 sine is exact before
+    /// that rounding but for one f64 rounding).
+    #[inline(always)]
+    pub(crate) fn axis_angle_f32(a: [f32; 3], angle: f32) -> [f32; 4] {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE2 is x86-64 baseline; the loads read the 8 bytes of a[0..2] and the 4 of
+        // a[2], the store writes the 16 bytes of `out` (all unaligned).
+        unsafe {
+            use core::arch::x86_64::*;
+            // (a_z, angle) converted as one whole-register cvtps2pd (a cvtss2sd of the angle
+            // would merge into its destination register: a false dependency).
+            let za = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(angle)));
+            let h = _mm_mul_pd(_mm_unpackhi_pd(za, za), _mm_set1_pd(0.5));
+            let sc = sin_cos1_pd(_mm_cvtsd_f64(h));
+            let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
+            let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(sc, sc));
+            // (a_z, 1)·(sin, cos).
+            let hi = _mm_mul_pd(_mm_move_sd(_mm_set1_pd(1.0), za), sc);
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
+            out
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let (s, c) = sin_cos_ref(angle as f64 * 0.5);
+            [(a[0] as f64 * s) as f32, (a[1] as f64 * s) as f32, (a[2] as f64 * s) as f32, c as f32]
+        }
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+
+        fn next(state: &mut u64) -> u64 {
+            *state ^= *state << 13;
+            *state ^= *state >> 7;
+            *state ^= *state << 17;
+            *state
+        }
+
+        /// Arguments across the fast range: uniform in ±4, ±100 and ±LIMIT, near multiples of
+        /// π/4 (where k changes and where the cosine or sine vanishes), tiny and signed zeros.
+        fn args(seed: u64, n: usize) -> Vec<f64> {
+            let mut st = seed;
+            (0..n)
+                .map(|i| {
+                    let u = (next(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+                    match i % 6 {
+                        0 => u * 4.0,
+                        1 => u * 100.0,
+                        2 => u * LIMIT,
+                        3 => {
+                            let m = (next(&mut st) % 64) as f64;
+                            m * core::f64::consts::FRAC_PI_4 - 8.0 * core::f64::consts::PI + u * 1e-9
+                        }
+                        4 => u * 1e-8,
+                        _ => [0.0, -0.0, 1.0, -1.0][i / 6 % 4],
+                    }
+                })
+                .collect()
+        }
+
+        /// The SIMD forms equal the scalar reference bit for bit, and so does the f32
+        /// axis–angle kernel.
+        #[test]
+        fn simd_forms_match_reference_bitwise() {
+            let a = args(0x9e37_79b9_7f4a_7c15, 200_000);
+            for p in a.chunks_exact(2) {
+                let (s, c) = sin_cos2([p[0], p[1]]);
+                for j in 0..2 {
+                    let (rs, rc) = sin_cos_ref(p[j]);
+                    assert_eq!(
+                        (s[j].to_bits(), c[j].to_bits()),
+                        (rs.to_bits(), rc.to_bits()),
+                        "x = {:e}",
+                        p[j]
+                    );
+                    let (s1, c1) = sin_cos1(p[j]);
+                    assert_eq!((s1.to_bits(), c1.to_bits()), (rs.to_bits(), rc.to_bits()), "x = {:e}", p[j]);
+                }
+                let axis = [p[1] as f32 * 0.25, -0.5, 0.75];
+                let angle = p[0] as f32;
+                let got = axis_angle_f32(axis, angle);
+                let (rs, rc) = sin_cos_ref(angle as f64 * 0.5);
+                let want =
+                    [axis[0] as f64 * rs, axis[1] as f64 * rs, axis[2] as f64 * rs, rc].map(|v| v as f32);
+                assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "x = {:e}", p[0]);
+            }
+        }
+
+        /// Against the library's f64 sine and cosine: within 1e-13 absolute; the sine within
+        /// 2e-13 relative everywhere, the cosine where it is above 0.05 (near its zeros, at
+        /// arguments near odd multiples of π/2, only the absolute bound holds: the rotation is
+        /// then still within 1e-14 rad). Rounded to f32, results above 1e-6 are at most 1 ulp
+        /// from the library's value rounded to f32, and that rarely (a tie decided by either
+        /// error).
+        #[test]
+        fn sin_cos_match_library() {
+            let a = args(0x2545_f491_4f6c_dd1d, 600_000);
+            let mut differ = 0;
+            for &x in &a {
+                let (s, c) = sin_cos_ref(x);
+                for (k, got, want) in [(0, s, x.sin()), (1, c, x.cos())] {
+                    let err = (got - want).abs();
+                    assert!(err <= 1e-13, "x = {x:e}: {got:e}, library {want:e}");
+                    if k == 0 || want.abs() > 0.05 {
+                        // The floor: the reduction's own error, about 1e-25·|k| (f64 arguments
+                        // can lie closer to a multiple of π than f32 ones).
+                        assert!(err <= 2e-13 * want.abs() + 1e-20, "x = {x:e}: {got:e}, library {want:e}");
+                    }
+                    if want.abs() > 1e-6 {
+                        let ulps = ((got as f32).to_bits() as i64 - (want as f32).to_bits() as i64).abs();
+                        assert!(ulps <= 1, "x = {x:e}: {got:e}, library {want:e}");
+                        differ += (ulps != 0) as u32;
+                    }
+                }
+            }
+            assert!(differ < 100, "{differ} results differ from the library's by an f32 ulp");
+            assert_eq!(sin_cos_ref(-0.0).0.to_bits(), (-0.0f64).to_bits());
+            assert_eq!(sin_cos1(-0.0).0.to_bits(), (-0.0f64).to_bits());
+        }
+    }
+}
+
+/// Quaternion → rotation matrix for the single operation (`Quaternion::to_mat3`). A separate
+/// block, like `trig`.
+pub(crate) mod mat3 {
+    /// The nine entries of the f32 matrix in memory order (column-major) by the reference
+    /// formula of `matrix.rs`, same operations, same bits: with q2 = q + q, xx = x·2x, …,
+    /// xy = x·2y, …, wz = w·2z, the diagonal (1 − a) − b and the rest sums of two products.
+    ///
+    /// In SSE: entries 0–3 and 4–7 are each (C + P) + Q, where C = (1, −0, −0, −0) and P, Q are
+    /// products of one shuffle of q and one of q2, signs applied by xor (−0 + p = p exactly,
+    /// and the two terms of an off-diagonal sum may go either way); entry 8, (1 − xx) − yy,
+    /// reuses lane 0 of the 4–7 sum and of P for 0–3. 7 shuffles, 4 multiplications, 5
+    /// additions and 4 sign flips, against ~50 instructions of the compiler's vectorisation
+    /// of the scalar formula.
+    #[inline(always)]
+    pub(crate) fn to_mat3_f32(q: [f32; 4]) -> [f32; 9] {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE is x86-64 baseline; the load reads the 16 bytes of `q`, the stores write
+        // out[0..4], out[4..8] and out[8] (unaligned).
+        unsafe {
+            use core::arch::x86_64::*;
+            // _MM_SHUFFLE(d, c, b, a) picks lanes (a, b, c, d).
+            const fn sh(a: i32, b: i32, c: i32, d: i32) -> i32 {
+                a | (b << 2) | (c << 4) | (d << 6)
+            }
+            const X: i32 = 0;
+            const Y: i32 = 1;
+            const Z: i32 = 2;
+            const W: i32 = 3;
+            let v = _mm_loadu_ps(q.as_ptr());
+            let v2 = _mm_add_ps(v, v);
+            let c = _mm_set_ps(-0.0, -0.0, -0.0, 1.0);
+            // Lanes (f·2g) with their signs: P0 = (−yy, xy, xz, xy), Q0 = (−zz, wz, −wy, −wz),
+            // P1 = (−xx, yz, xz, yz), Q1 = (−zz, wx, wy, −wx).
+            let neg0 = _mm_set_ps(0.0, 0.0, 0.0, -0.0);
+            let fq = _mm_shuffle_ps::<{ sh(Z, W, W, W) }>(v, v);
+            let p0 = _mm_mul_ps(
+                _mm_shuffle_ps::<{ sh(Y, X, X, X) }>(v, v),
+                _mm_shuffle_ps::<{ sh(Y, Y, Z, Y) }>(v2, v2),
+            );
+            let p0 = _mm_xor_ps(p0, neg0);
+            let q0 = _mm_mul_ps(fq, _mm_shuffle_ps::<{ sh(Z, Z, Y, Z) }>(v2, v2));
+            let q0 = _mm_xor_ps(q0, _mm_set_ps(-0.0, -0.0, 0.0, -0.0));
+            let p1 = _mm_mul_ps(
+                _mm_shuffle_ps::<{ sh(X, Y, X, Y) }>(v, v),
+                _mm_shuffle_ps::<{ sh(X, Z, Z, Z) }>(v2, v2),
+            );
+            let p1 = _mm_xor_ps(p1, neg0);
+            let q1 = _mm_mul_ps(fq, _mm_shuffle_ps::<{ sh(Z, X, Y, X) }>(v2, v2));
+            let q1 = _mm_xor_ps(q1, _mm_set_ps(-0.0, 0.0, 0.0, -0.0));
+            let a1 = _mm_add_ps(c, p1);
+            let mut out = [0.0f32; 9];
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_add_ps(_mm_add_ps(c, p0), q0));
+            _mm_storeu_ps(out.as_mut_ptr().add(4), _mm_add_ps(a1, q1));
+            _mm_store_ss(out.as_mut_ptr().add(8), _mm_add_ss(a1, p0));
+            out
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            to_mat3_ref(q)
+        }
+    }
+
+    /// The reference formula (the generic `to_mat3`) on arrays.
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    pub(crate) fn to_mat3_ref<T: crate::Real>(q: [T; 4]) -> [T; 9] {
+        let [x, y, z, w] = q;
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let one = T::ONE;
+        [one - yy - zz, xy + wz, xz - wy, xy - wz, one - xx - zz, yz + wx, xz + wy, yz - wx, one - xx - yy]
+    }
+
+    #[cfg(test)]
+    mod tests {
+        /// The SSE kernel equals the reference bit for bit: unit and non-unit quaternions,
+        /// signed zeros, tiny, subnormal and large components (not so large that 2x
+        /// overflows, where the two products' orders could differ), NaN and ±∞.
+        #[test]
+        fn to_mat3_f32_matches_reference_bitwise() {
+            let specials = [0.0f32, -0.0, 1.0, -1.0, 0.5, 1e-40, -1e-20, 3e18, f32::INFINITY, f32::NAN];
+            let mut state = 0x6a09_e667_f3bc_c908u64;
+            let mut next = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state
+            };
+            for i in 0..300_000 {
+                let mut u = || ((next() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0;
+                let mut q = [u(), u(), u(), u()];
+                if i % 3 == 0 {
+                    let n = q.iter().map(|x| x * x).sum::<f32>().sqrt();
+                    q = q.map(|x| x / n);
+                }
+                if i % 17 == 0 {
+                    let k = next() as usize;
+                    q[k % 4] = specials[(k >> 8) % specials.len()];
+                }
+                let (got, want) = (super::to_mat3_f32(q), super::to_mat3_ref(q));
+                for k in 0..9 {
+                    let same = got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan());
+                    assert!(same, "{q:?}: entry {k}: {got:?}, reference {want:?}");
+                }
+            }
+        }
+    }
+}
+
+/// nlerp for f64 (`Quaternion::nlerp`) without a branch on the hemisphere: random pairs flip
+/// half the time, and the scalar form's branch then mispredicts. A separate block, like `trig`.
+pub(crate) mod nlerp64 {
+    /// ‖l‖² in (1e-290, 1e290): one unsigned compare of the bits (negative and NaN patterns
+    /// are above 1e290's).
+    #[inline(always)]
+    fn in_range(n: f64) -> bool {
+        let (lo, hi) = ((1e-290f64).to_bits() + 1, (1e290f64).to_bits());
+        n.to_bits().wrapping_sub(lo) < hi - lo
+    }
+
+    /// The reference: d = (x x' + z z') + (y y' + w w'); `b` negated when d's sign bit is set
+    /// (negative, or the −0 tie, where both ways are equally short); l = a + (b − a)·t;
+    /// n = (l_x² + l_z²) + (l_y² + l_w²); l·(1/√n) in range, the rescaling `normalize`
+    /// otherwise (zero, tiny, huge or NaN norms).
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    pub(crate) fn nlerp_f64_ref(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        let d = (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]);
+        let b = if d.is_sign_negative() { b.map(|v| -v) } else { b };
+        let l: [f64; 4] = core::array::from_fn(|k| a[k] + (b[k] - a[k]) * t);
+        let n = (l[0] * l[0] + l[2] * l[2]) + (l[1] * l[1] + l[3] * l[3]);
+        if in_range(n) {
+            let inv = 1.0 / crate::Real::sqrt(n);
+            l.map(|v| v * inv)
+        } else {
+            crate::Quaternion::from_array(l).normalize_rescaled().to_array()
+        }
+    }
+
+    /// The SSE2 form of [`nlerp_f64_ref`] (lo = (x, y), hi = (z, w)), the same operations lane
+    /// for lane, the flip as d's sign bit xored into `b`.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn nlerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        // SAFETY: SSE2 is x86-64 baseline; the loads read the 32 bytes of `a` and `b`, the
+        // stores write the 32 bytes of `out` (all unaligned); the rest touches registers only.
+        unsafe {
+            use core::arch::x86_64::*;
+            let (alo, ahi) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(a.as_ptr().add(2)));
+            let (blo, bhi) = (_mm_loadu_pd(b.as_ptr()), _mm_loadu_pd(b.as_ptr().add(2)));
+            // (x x' + z z', y y' + w w'), then the two halves added (in both lanes).
+            let p = _mm_add_pd(_mm_mul_pd(alo, blo), _mm_mul_pd(ahi, bhi));
+            let d = _mm_add_pd(p, _mm_shuffle_pd::<0b01>(p, p));
+            let flip = _mm_and_pd(d, _mm_set1_pd(-0.0));
+            let vt = _mm_set1_pd(t);
+            let llo = _mm_add_pd(alo, _mm_mul_pd(_mm_sub_pd(_mm_xor_pd(blo, flip), alo), vt));
+            let lhi = _mm_add_pd(ahi, _mm_mul_pd(_mm_sub_pd(_mm_xor_pd(bhi, flip), ahi), vt));
+            let s = _mm_add_pd(_mm_mul_pd(llo, llo), _mm_mul_pd(lhi, lhi));
+            let n = _mm_add_sd(s, _mm_unpackhi_pd(s, s));
+            let mut out = [0.0f64; 4];
+            if in_range(_mm_cvtsd_f64(n)) {
+                let inv = _mm_div_sd(_mm_set_sd(1.0), _mm_sqrt_sd(n, n));
+                let inv = _mm_unpacklo_pd(inv, inv);
+                _mm_storeu_pd(out.as_mut_ptr(), _mm_mul_pd(llo, inv));
+                _mm_storeu_pd(out.as_mut_ptr().add(2), _mm_mul_pd(lhi, inv));
+            } else {
+                _mm_storeu_pd(out.as_mut_ptr(), llo);
+                _mm_storeu_pd(out.as_mut_ptr().add(2), lhi);
+                out = crate::Quaternion::from_array(out).normalize_rescaled().to_array();
+            }
+            out
+        }
+    }
+
+    /// Off x86-64: the reference.
+    #[cfg(not(target_arch = "x86_64"))]
+    #[inline(always)]
+    pub(crate) fn nlerp_f64(a: [f64; 4], b: [f64; 4], t: f64) -> [f64; 4] {
+        nlerp_f64_ref(a, b, t)
+    }
+
+    #[cfg(test)]
+    mod tests {
+        /// The SSE2 kernel equals the reference bit for bit: flipped and unflipped pairs, ±0
+        /// dot products, tiny and huge norms (the cold path), NaN.
+        #[test]
+        fn nlerp_f64_matches_reference_bitwise() {
+            let mut state = 0x1234_5678_9abc_def1u64;
+            let mut next = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state
+            };
+            let (mut flipped, mut cold) = (0, 0);
+            for i in 0..200_000 {
+                let mut unit = || ((next() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+                let scale = match i % 10 {
+                    0 => 1e-160,
+                    1 => 3e150,
+                    _ => 1.0,
+                };
+                let mut a = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+                let mut b = [unit(), unit(), unit(), unit()].map(|x| x * scale);
+                if i % 997 == 0 {
+                    a[1] = f64::NAN;
+                }
+                if i % 499 == 0 {
+                    a = [0.5; 4];
+                    b = [if i % 2 == 0 { -0.0 } else { 0.0 }; 4];
+                }
+                let t = unit() * 0.75 + 0.5;
+                let (got, want) = (super::nlerp_f64(a, b, t), super::nlerp_f64_ref(a, b, t));
+                let same = (0..4)
+                    .all(|k| got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan()));
+                assert!(same, "nlerp({a:?}, {b:?}, {t}): {got:?}, reference {want:?}");
+                let d = (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]);
+                flipped += d.is_sign_negative() as u32;
+                let e = if d.is_sign_negative() { b.map(|v| -v) } else { b };
+                let l: [f64; 4] = core::array::from_fn(|k| a[k] + (e[k] - a[k]) * t);
+                cold += !super::in_range(l.iter().map(|v| v * v).sum()) as u32;
+            }
+            assert!(flipped > 50_000 && cold > 20_000, "flipped {flipped}, cold {cold}: paths not exercised");
         }
     }
 }
