@@ -34,18 +34,9 @@ fn angle_f64<T: Real>(q: Quaternion<T>, r: Quaternion<T>) -> f64 {
     2.0 * rel.xyz().length().atan2(rel.w.abs())
 }
 
+#[macro_use]
 mod common;
 use common::{axes_and_diagonals, Rng};
-
-macro_rules! both {
-    ($name:ident, $body:ident) => {
-        #[test]
-        fn $name() {
-            $body::<f32>();
-            $body::<f64>();
-        }
-    };
-}
 
 // ---------------------------------------------------------------------------------------------
 // Half turns

@@ -7,23 +7,9 @@ use std::f64::consts::PI;
 mod common;
 use common::Rng;
 
-/// Exact shortest-path slerp in f64, written independently of the library: the relative
-/// rotation's axis-angle, scaled.
+/// The f64 reference slerp (tests/common), the short way round.
 fn exact(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    slerp_way(a, b, t, true)
-}
-
-/// The f64 slerp the short way round (`short`) or the long way.
-fn slerp_way(a: DQuat, b: DQuat, t: f64, short: bool) -> DQuat {
-    let r = a.conjugate() * b;
-    let r = if (r.w < 0.0) == short { -r } else { r };
-    let v = r.xyz();
-    let n = v.length();
-    if n == 0.0 {
-        return a;
-    }
-    let half = n.atan2(r.w) * t;
-    a * DQuat::from_scalar_vector(half.cos(), v * (half.sin() / n))
+    common::slerp_reference(a, b, t, true)
 }
 
 /// Angle error of `q` against the exact slerp of (a, b) at t. Where a and b are within rounding
@@ -32,7 +18,7 @@ fn slerp_way(a: DQuat, b: DQuat, t: f64, short: bool) -> DQuat {
 fn error_vs_exact(q: DQuat, a: DQuat, b: DQuat, t: f64) -> f64 {
     let e = q.angle_between(exact(a, b, t));
     if a.dot(b).abs() < 1e-6 {
-        e.min(q.angle_between(slerp_way(a, b, t, false)))
+        e.min(q.angle_between(common::slerp_reference(a, b, t, false)))
     } else {
         e
     }

@@ -7,18 +7,9 @@
 use putar::{Quaternion, Real, Vector3};
 use std::f64::consts::PI;
 
+#[macro_use]
 mod common;
 use common::{axes_and_diagonals, dop, Rng};
-
-macro_rules! both {
-    ($name:ident, $body:ident) => {
-        #[test]
-        fn $name() {
-            $body::<f32>();
-            $body::<f64>();
-        }
-    };
-}
 
 fn is_f32<T: Real>() -> bool {
     core::mem::size_of::<T>() == 4

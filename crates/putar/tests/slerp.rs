@@ -27,18 +27,9 @@ impl Rng {
     }
 }
 
-/// Shortest-path slerp in f64 written without the library's slerp: a·(a⁻¹b)ᵗ through the
-/// relative rotation's atan2 half angle (accurate for nearly equal inputs too).
+/// The f64 reference slerp (tests/common), the short way round.
 fn oracle(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let r = a.conjugate() * b;
-    let r = if r.w < 0.0 { -r } else { r };
-    let v = r.xyz();
-    let n = v.length();
-    if n == 0.0 {
-        return a;
-    }
-    let half = n.atan2(r.w) * t;
-    a * DQuat::from_scalar_vector(half.cos(), v * (half.sin() / n))
+    common::slerp_reference(a, b, t, true)
 }
 
 #[test]

@@ -90,3 +90,30 @@ pub fn dop(a: f64, b: f64, c: f64, d: f64) -> f64 {
     let e = c.mul_add(d, -p);
     a.mul_add(b, -p) - e
 }
+
+/// Shortest-path slerp in f64 written without the library's slerp: a·(a⁻¹b)ᵗ through the
+/// relative rotation's atan2 half angle (accurate for nearly equal inputs too), the short way
+/// round (`short`) or the long way.
+pub fn slerp_reference(a: DQuat, b: DQuat, t: f64, short: bool) -> DQuat {
+    let r = a.conjugate() * b;
+    let r = if (r.w < 0.0) == short { -r } else { r };
+    let v = r.xyz();
+    let n = v.length();
+    if n == 0.0 {
+        return a;
+    }
+    let half = n.atan2(r.w) * t;
+    a * DQuat::from_scalar_vector(half.cos(), v * (half.sin() / n))
+}
+
+/// `both!(test_name, body)`: a test running the generic `body::<f32>()` and `body::<f64>()`.
+#[allow(unused_macros)]
+macro_rules! both {
+    ($name:ident, $body:ident) => {
+        #[test]
+        fn $name() {
+            $body::<f32>();
+            $body::<f64>();
+        }
+    };
+}
