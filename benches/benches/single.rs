@@ -68,7 +68,8 @@ fn data() -> Data {
 fn group(c: &mut Criterion, name: String) -> BenchmarkGroup<'_, WallTime> {
     let mut g = c.benchmark_group(name);
     g.throughput(criterion::Throughput::Elements(N as u64));
-    g.warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_millis(700)).sample_size(20);
+    // 1.2 s per library: the 2–5 ns rows swung ±20–50% between runs at 0.7 s on this shared host.
+    g.warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_millis(1200)).sample_size(20);
     g
 }
 

@@ -156,8 +156,8 @@ fn main() {
         writeln!(md, "- putar batch backend chosen at run time: `{}`", putar::batch::Backend::best().name());
     let _ = writeln!(
         md,
-        "- Settings: criterion median of 20 samples (10 for 16M arrays), 0.3 s warm-up, 0.7 s measurement \
-         (1 s for 16M). The machine is a shared 2-core VM, so single numbers are noisy (±20% run to run \
+        "- Settings: criterion median of 20 samples (10 for 16M arrays), 0.3 s warm-up, 1.2 s measurement \
+         for single operations, 0.7 s for batch kernels (1 s for 16M). The machine is a shared 2-core VM, so single numbers are noisy (±20% run to run \
          is common); compare the ratios, which come from the same run.\n"
     );
     let _ = writeln!(
