@@ -193,9 +193,12 @@ fn main() {
                         if r < 1.0 {
                             let _ = write!(row, " {} | **{r:.2}** |", fmt_ns(s.per_element()));
                             behind.push(format!(
-                                "single {prec} `{op}`: putar {} vs {peer} {} (ratio {r:.2})",
+                                "single {prec} `{op}`: putar {} vs {peer} {} (ratio {r:.2}){}",
                                 fmt_ns(pt),
-                                fmt_ns(s.per_element())
+                                fmt_ns(s.per_element()),
+                                different_contract(op, peer)
+                                    .map(|why| format!(": {why}"))
+                                    .unwrap_or_default()
                             ));
                         } else {
                             let _ = write!(row, " {} | {r:.2} |", fmt_ns(s.per_element()));
@@ -449,6 +452,22 @@ fn main() {
     }
     fs::write(&out_path, md).expect("write report");
     println!("wrote {} ({} groups)", out_path.display(), res.len());
+}
+
+/// Rows where the peer computes something weaker than putar does, so the time is not a
+/// like-for-like comparison (the accuracy figures are in docs/accuracy.md).
+fn different_contract(op: &str, peer: &str) -> Option<&'static str> {
+    match (op, peer) {
+        ("from_to", "glam" | "ultraviolet") => Some(
+            "putar's `from_to_rotation` takes vectors of any length (it normalises: two square roots and a \
+             division); glam's and ultraviolet's require unit vectors. The like-for-like row is \
+             `from_unit_vectors`",
+        ),
+        ("nlerp", "nalgebra") => {
+            Some("nalgebra's nlerp does not turn to the shorter arc when the dot product is negative; putar's does")
+        }
+        _ => None,
+    }
 }
 
 /// Which memcpy the copy reference ran. glibc streams a copy past the cache (64-byte
