@@ -3,7 +3,7 @@
 use crate::{Error, Quaternion, Real, Vector3};
 
 /// atan2(n, w) for n > 0 and w ≥ 0 (or NaN): the half angle of a quaternion with w ≥ 0.
-/// f32 uses its own `atan2_fast`. f64 takes the library's atan of the smaller over the larger
+/// f32 uses its own first-quadrant atan2 (`simd::atan2_first_quadrant_f32`). f64 takes the library's atan of the smaller over the larger
 /// (π/2 − atan of w/n when w < n, selected without a branch: it is a coin flip), which is
 /// about twice as fast here as the library's full four-quadrant atan2; the angle measured
 /// within 1 ulp of 2·atan2 over 3M random, tiny and near-π rotations. NaN in w gives NaN
@@ -11,7 +11,9 @@ use crate::{Error, Quaternion, Real, Vector3};
 #[inline(always)]
 fn half_angle<T: Real>(n: T, w: T) -> T {
     if core::mem::size_of::<T>() == 4 {
-        return n.atan2_fast(w);
+        return T::from_f64(
+            crate::simd::atan2_first_quadrant_f32(n.to_f64() as f32, w.to_f64() as f32) as f64
+        );
     }
     let t = w.select_lt(n, w, n) / w.select_lt(n, n, w);
     let a = t.atan();
@@ -171,15 +173,19 @@ impl<T: Real> Quaternion<T> {
     /// ```
     #[inline]
     pub fn to_axis_angle(self) -> (Vector3<T>, T) {
-        // The sign of w is a coin flip for random input: flip by multiplying, not branching.
-        let q = self * self.w.select_lt(T::ZERO, T::NEG_ONE, T::ONE);
-        let v = q.xyz();
+        let v = self.xyz();
         let n2 = v.length_squared();
         if n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED {
             let n = n2.sqrt();
-            return (v * (T::ONE / n), T::TWO * half_angle(n, q.w));
+            // The angle of −q is that of q: for w < 0 take (−v, −w), i.e. the axis scaled by
+            // −1/n and the angle of |w| (the sign of w is a coin flip for random input: a
+            // select, not a branch).
+            let inv = T::ONE / n;
+            let s = self.w.select_lt(T::ZERO, -inv, inv);
+            return (v * s, T::TWO * half_angle(n, self.w.abs()));
         }
-        Self::to_axis_angle_rescaled(q)
+        // The sign of w is a coin flip for random input: flip by multiplying, not branching.
+        Self::to_axis_angle_rescaled(self * self.w.select_lt(T::ZERO, T::NEG_ONE, T::ONE))
     }
 
     /// Axis and angle do not depend on the norm: scale the largest component to 1 so that
@@ -234,5 +240,41 @@ impl<T: Real> Quaternion<T> {
         }
         // atan2 is accurate for tiny n, so θ/n = 2 atan2(n, w)/n is too.
         v * (T::TWO * n.atan2(q.w) / n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Quat, Vec3};
+
+    /// The f32 fast path (axis scaled by ±1/n, first-quadrant half angle of |w|) gives the
+    /// same bits as flipping q to w ≥ 0 first and taking the full atan2: random quaternions of
+    /// both signs of w, w = ±0, tiny and large vectors parts, and NaN w.
+    #[test]
+    fn to_axis_angle_f32_is_the_flipped_full_atan2() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || crate::test_util::xorshift(&mut state);
+        let mut c = |scale: f32| ((next() >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * scale;
+        for i in 0..300_000 {
+            let s = [1.0, 1e-12, 1e12][i % 3];
+            let w = match i % 50 {
+                0 => 0.0,
+                1 => -0.0,
+                2 => f32::NAN,
+                _ => c(1.0),
+            };
+            let q = Quat::from_xyzw(c(s), c(s), c(s), w);
+            let (axis, angle) = q.to_axis_angle();
+            let f = if q.w < 0.0 { -q } else { q };
+            let v = Vec3::new(f.x, f.y, f.z);
+            let n = v.length();
+            let (want_axis, want_angle) = (v * (1.0 / n), 2.0 * crate::simd::atan2_f32(n, f.w));
+            let bits = |a: Vec3| [a.x.to_bits(), a.y.to_bits(), a.z.to_bits()];
+            assert_eq!(bits(axis), bits(want_axis), "{q:?}");
+            assert!(
+                angle.to_bits() == want_angle.to_bits() || (angle.is_nan() && want_angle.is_nan()),
+                "{q:?}: {angle} vs {want_angle}"
+            );
+        }
     }
 }

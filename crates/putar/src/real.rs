@@ -548,4 +548,37 @@ mod tests {
         }
         assert!(atan2_f32(f32::NAN, 1.0).is_nan() && atan2_f32(1.0, f32::NAN).is_nan());
     }
+
+    /// The first-quadrant atan2 of `to_axis_angle` gives the same bits as the full one for
+    /// y > 0 and x ≥ 0 (either zero), including ratios at the tan(π/8) hand-over and
+    /// magnitudes 1e±30 apart; NaN x gives NaN.
+    #[test]
+    fn atan2_first_quadrant_is_atan2_there() {
+        use crate::simd::atan2_first_quadrant_f32 as first;
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || crate::test_util::xorshift(&mut state);
+        let t8 = 0.414_213_56f32;
+        for i in 0..1_000_000 {
+            let r = next();
+            let m = |s: u64| (s >> 40) as f32 / (1u64 << 24) as f32;
+            let (mut y, mut x) = (m(r).max(f32::MIN_POSITIVE), m(r << 20));
+            match i % 5 {
+                0 => y *= 10f32.powi((r % 61) as i32 - 30),
+                // Around y/x = tan(π/8) and its inverse, a few ulps either side.
+                1 => {
+                    y = f32::from_bits((x * t8).to_bits().wrapping_add((r % 7) as u32).wrapping_sub(3))
+                        .max(1e-30)
+                }
+                2 => x = f32::from_bits((y * t8).to_bits().wrapping_add((r % 7) as u32).wrapping_sub(3)),
+                _ => {}
+            }
+            assert_eq!(first(y, x).to_bits(), atan2_f32(y, x).to_bits(), "atan2({y:e}, {x:e})");
+        }
+        for (y, x) in
+            [(1.0f32, 0.0f32), (1.0, -0.0), (1e-30, 1e30), (1e30, 1e-30), (1.0, 1.0), (f32::MAX, f32::MAX)]
+        {
+            assert_eq!(first(y, x).to_bits(), atan2_f32(y, x).to_bits(), "atan2({y:e}, {x:e})");
+        }
+        assert!(first(1.0, f32::NAN).is_nan());
+    }
 }

@@ -716,6 +716,46 @@ pub(crate) fn atan2_f32(y: f32, x: f32) -> f32 {
     }
 }
 
+/// `atan2_f32(y, x)` for y > 0 (finite) and x ≥ 0 or NaN — the half angle of
+/// `to_axis_angle` after its sign flip — with the same operations on that quadrant, so the
+/// same bits (tested): the negative-x offset, the final sign and the NaN test of y drop out.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+pub(crate) fn atan2_first_quadrant_f32(y: f32, x: f32) -> f32 {
+    crate::real::atan2_f32_scalar(y, x)
+}
+
+/// See the non-x86-64 `atan2_first_quadrant_f32`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn atan2_first_quadrant_f32(y: f32, x: f32) -> f32 {
+    if x.is_nan() {
+        return x;
+    }
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+        let sel = |m: __m128d, a: __m128d, b: __m128d| _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
+        // x may be −0: its magnitude, as atan2_f32 takes it.
+        let ax = _mm_and_pd(_mm_set_sd(x as f64), _mm_castsi128_pd(_mm_set1_epi64x(i64::MAX)));
+        let ay = _mm_set_sd(y as f64);
+        let (mn, mx) = (_mm_min_sd(ax, ay), _mm_max_sd(ax, ay));
+        let big = _mm_cmpgt_sd(mn, _mm_mul_sd(_mm_set_sd(0.414_213_562_373_095_05), mx));
+        let num = sel(big, _mm_sub_sd(mn, mx), mn);
+        // mx ≥ y > 0: no zero denominator.
+        let den = sel(big, _mm_add_sd(mn, mx), mx);
+        let t = _mm_div_sd(num, den);
+        let tp = _mm_mul_sd(t, _mm_set_sd(crate::real::atan_poly(_mm_cvtsd_f64(_mm_mul_sd(t, t)))));
+        let swap = _mm_cmpgt_sd(ay, ax);
+        let b = _mm_and_pd(big, _mm_set_sd(FRAC_PI_4));
+        let base = _mm_and_pd(swap, _mm_set_sd(FRAC_PI_2));
+        let k = sel(swap, _mm_sub_sd(base, b), _mm_add_sd(base, b));
+        let sign = _mm_and_pd(swap, _mm_castsi128_pd(_mm_set1_epi64x(i64::MIN)));
+        _mm_cvtsd_f64(_mm_add_sd(k, _mm_xor_pd(tp, sign))) as f32
+    }
+}
+
 /// The f32 reference of the inverse and normalize kernels: ‖q‖² summed pairwise as
 /// (x² + y²) + (z² + w²) (the order of a two-step horizontal add), then one division per
 /// component, which rounds once (more accurate than multiplying by a rounded reciprocal, and
