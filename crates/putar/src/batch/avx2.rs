@@ -605,6 +605,66 @@ impl Lanes for F64x4 {
         unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
+    fn has_stream() -> bool {
+        true
+    }
+    const STREAM_ALIGN: usize = 32;
+    #[inline(always)]
+    fn stream_vec3(r: [Self; 3], out: &mut [Vector3<f64>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f64;
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let [x, y, z] = [r[0].0, r[1].0, r[2].0];
+        // The halves of store_vec3's registers (low to f64 2k, high to 6 + 2k), paired into
+        // whole 32-byte stores: f64 0..4 = c0.lo c1.lo, 4..8 = c2.lo c0.hi, 8..12 = c1.hi c2.hi.
+        let c = avx!([
+            _mm256_shuffle_pd::<0b0000>(x, y),
+            _mm256_shuffle_pd::<0b1010>(z, x),
+            _mm256_shuffle_pd::<0b1111>(y, z),
+        ]);
+        let s = avx!([
+            _mm256_permute2f128_pd::<0x20>(c[0], c[1]),
+            _mm256_permute2f128_pd::<0x30>(c[2], c[0]),
+            _mm256_permute2f128_pd::<0x31>(c[1], c[2]),
+        ]);
+        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); every store goes to a
+        // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
+        // invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_stream_pd(p.add(4 * k), *x);
+            }
+        }
+    }
+    #[inline(always)]
+    fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f64;
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
+        // store_quat's unpacks hold quaternion k's (x, y) and (z, w) in the low halves of
+        // c0, c1 (k = 0) and high halves (k = 2), c2, c3 for k = 1, 3: pair them whole.
+        let c = avx!([
+            _mm256_unpacklo_pd(x, y),
+            _mm256_unpacklo_pd(z, w),
+            _mm256_unpackhi_pd(x, y),
+            _mm256_unpackhi_pd(z, w),
+        ]);
+        let s = avx!([
+            _mm256_permute2f128_pd::<0x20>(c[0], c[1]),
+            _mm256_permute2f128_pd::<0x20>(c[2], c[3]),
+            _mm256_permute2f128_pd::<0x31>(c[0], c[1]),
+            _mm256_permute2f128_pd::<0x31>(c[2], c[3]),
+        ]);
+        // SAFETY: 16 f64 in bounds (asserted), each store 32-byte aligned. AVX per the
+        // invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_stream_pd(p.add(4 * k), *x);
+            }
+        }
+    }
+    #[inline(always)]
     fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
         assert!(q.len() >= 4);
         let p = q.as_ptr() as *const f64;
@@ -638,6 +698,35 @@ impl Lanes for F64x4 {
         unsafe { store_halves_8(out.as_mut_ptr() as *mut u8, c) }
     }
     #[inline(always)]
+    fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f64;
+        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let c = mat3_pairs_f64(r);
+        // Pair h's low half goes to f64 2h, its high half to 18 + 2h (as in store_mat3):
+        // paired into whole 32-byte stores (f64 4j..4j+4), the middle one straddling the
+        // two halves.
+        let s = avx!([
+            _mm256_permute2f128_pd::<0x20>(c[0], c[1]),
+            _mm256_permute2f128_pd::<0x20>(c[2], c[3]),
+            _mm256_permute2f128_pd::<0x20>(c[4], c[5]),
+            _mm256_permute2f128_pd::<0x20>(c[6], c[7]),
+            _mm256_permute2f128_pd::<0x30>(c[8], c[0]),
+            _mm256_permute2f128_pd::<0x31>(c[1], c[2]),
+            _mm256_permute2f128_pd::<0x31>(c[3], c[4]),
+            _mm256_permute2f128_pd::<0x31>(c[5], c[6]),
+            _mm256_permute2f128_pd::<0x31>(c[7], c[8]),
+        ]);
+        // SAFETY: 36 f64 in bounds of the exclusive slice (asserted); every store goes to a
+        // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
+        // invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_stream_pd(p.add(4 * k), *x);
+            }
+        }
+    }
+    #[inline(always)]
     fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
         assert!(m.len() >= 4);
         let e = each!(k in [0, 1, 2, 3] => m[k].to_cols_flat());
@@ -646,25 +735,31 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         assert!(out.len() >= 4);
-        let r = each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0);
-        // Low halves hold matrices 0–1 (f64 0..18), high halves matrices 2–3 (f64 18..36).
-        // Pair h (f64 2h, 2h+1) of the first two matrices is entries (c, c+1) of matrix 0 or 1
-        // (one unpack), or (8, 0) across the boundary: one in-lane shuffle per pair.
-        let pairs = avx!([
-            _mm256_unpacklo_pd(r[0], r[1]),
-            _mm256_unpacklo_pd(r[2], r[3]),
-            _mm256_unpacklo_pd(r[4], r[5]),
-            _mm256_unpacklo_pd(r[6], r[7]),
-            _mm256_shuffle_pd::<0b1010>(r[8], r[0]),
-            _mm256_unpackhi_pd(r[1], r[2]),
-            _mm256_unpackhi_pd(r[3], r[4]),
-            _mm256_unpackhi_pd(r[5], r[6]),
-            _mm256_unpackhi_pd(r[7], r[8]),
-        ]);
+        let pairs = mat3_pairs_f64(r);
         // Pair h's low half goes to f64 2h, its high half to f64 18 + 2h.
         // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted).
         unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, pairs) }
     }
+}
+
+/// Nine registers of 4 matrices in memory order (f64) as the pairs of `store_mat3`: low
+/// halves hold matrices 0–1 (f64 0..18), high halves matrices 2–3 (f64 18..36). Pair h (f64
+/// 2h, 2h+1) of the first two matrices is entries (c, c+1) of matrix 0 or 1 (one unpack), or
+/// (8, 0) across the boundary: one in-lane shuffle per pair.
+#[inline(always)]
+fn mat3_pairs_f64(r: [F64x4; 9]) -> [__m256d; 9] {
+    let r = each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0);
+    avx!([
+        _mm256_unpacklo_pd(r[0], r[1]),
+        _mm256_unpacklo_pd(r[2], r[3]),
+        _mm256_unpacklo_pd(r[4], r[5]),
+        _mm256_unpacklo_pd(r[6], r[7]),
+        _mm256_shuffle_pd::<0b1010>(r[8], r[0]),
+        _mm256_unpackhi_pd(r[1], r[2]),
+        _mm256_unpackhi_pd(r[3], r[4]),
+        _mm256_unpackhi_pd(r[5], r[6]),
+        _mm256_unpackhi_pd(r[7], r[8]),
+    ])
 }
 
 /// Defines `unsafe fn $name(p: *mut u8, c: [__m256d; N])`, which stores the low half of

@@ -1065,29 +1065,30 @@ mod tests {
     /// The streaming head makes the rest of a large output start on the backend's streaming
     /// alignment, is shorter than a group, and is `None` for small outputs. (Only constants of
     /// the register types are used, so this runs on any x86-64 CPU.)
-    fn check_head<L: Lanes<S = f32>>() {
-        let n = STREAM_MIN_BYTES / core::mem::size_of::<Matrix3<f32>>() + 16;
-        let m = vec![Matrix3::<f32>::ZERO; n];
-        let v = vec![Vector3::<f32>::ZERO; n * 3];
-        let q = vec![Quaternion::<f32>::ZERO; n * 3];
+    fn check_head<L: Lanes>() {
+        let n = STREAM_MIN_BYTES / core::mem::size_of::<Matrix3<L::S>>() + 16;
+        let m = vec![Matrix3::<L::S>::ZERO; n];
+        let v = vec![Vector3::<L::S>::ZERO; n * 3];
+        let q = vec![Quaternion::<L::S>::ZERO; n * 3];
+        let size = core::mem::size_of::<L::S>();
         let mut heads = [false; 8];
         for off in 0..16 {
             let h = stream_head::<L, _>(&m[off..]).expect("large output streams");
             assert!(h < L::N);
-            assert_eq!((m[off..].as_ptr() as usize + h * 36) % L::STREAM_ALIGN, 0);
+            assert_eq!((m[off..].as_ptr() as usize + h * 9 * size) % L::STREAM_ALIGN, 0);
             heads[h] = true;
             let h = stream_head::<L, _>(&v[off..]).expect("large output streams");
             assert!(h < L::N);
-            assert_eq!((v[off..].as_ptr() as usize + h * 12) % L::STREAM_ALIGN, 0);
-            // A 16-byte aligned quaternion buffer always has a head; the allocator's alignment
-            // for it is at least 16 here.
-            if q.as_ptr() as usize % 16 == 0 {
+            assert_eq!((v[off..].as_ptr() as usize + h * 3 * size) % L::STREAM_ALIGN, 0);
+            // A quaternion buffer aligned to min(quaternion size, STREAM_ALIGN) always has a
+            // head (f32: 16 bytes, f64: 32); others are written without streaming stores.
+            if q.as_ptr() as usize % (4 * size).min(L::STREAM_ALIGN) == 0 {
                 let h = stream_head::<L, _>(&q[off..]).expect("large output streams");
                 assert!(h < L::N);
-                assert_eq!((q[off..].as_ptr() as usize + h * 16) % L::STREAM_ALIGN, 0);
+                assert_eq!((q[off..].as_ptr() as usize + h * 4 * size) % L::STREAM_ALIGN, 0);
             }
         }
-        // 16 consecutive starts of a 36-byte element reach every head length below N.
+        // 16 consecutive starts of a 36- or 72-byte element reach every head length below N.
         assert!(heads[..L::N].iter().all(|&x| x));
         assert!(stream_head::<L, _>(&m[..1000]).is_none());
     }
@@ -1096,6 +1097,8 @@ mod tests {
     fn streaming_heads_align_the_rest() {
         check_head::<super::super::sse2::F32x4>();
         check_head::<super::super::avx2::F32x8>();
+        check_head::<super::super::avx2::F64x4>();
         assert_eq!(<super::super::avx2::F32x8 as Lanes>::STREAM_ALIGN, 32);
+        assert_eq!(<super::super::avx2::F64x4 as Lanes>::STREAM_ALIGN, 32);
     }
 }
