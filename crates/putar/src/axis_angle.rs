@@ -27,11 +27,15 @@ pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
     if core::mem::size_of::<T>() != 4 {
         return None;
     }
+    use crate::simd::trig::{sin_cos1, sin_cos1_small, LIMIT, SMALL};
     let h = angle.to_f64() * 0.5; // exact
-    if !(h.abs() <= crate::simd::trig::LIMIT) {
-        return None;
+    if h.abs() <= SMALL {
+        Some(sin_cos1_small(h))
+    } else if h.abs() <= LIMIT {
+        Some(sin_cos1(h))
+    } else {
+        None
     }
-    Some(crate::simd::trig::sin_cos1(h))
 }
 
 /// (sin(angle/2), cos(angle/2)) for the axis rotations: [`half_sin_cos_f32`] rounded, or the
@@ -66,10 +70,16 @@ impl<T: Real> Quaternion<T> {
             "from_axis_angle: axis {axis:?} is not unit"
         );
         // f32: sine and cosine in f64 (`simd::trig`), each component rounded once from the f64
-        // product instead of rounding the sine first. (|angle| ≤ 2·LIMIT is false for NaN, ±∞.)
+        // product instead of rounding the sine first; angles within ±π without the reduction
+        // (same bits, a shorter chain). (|angle| ≤ 2·LIMIT is false for NaN, ±∞.)
         if core::mem::size_of::<T>() == 4 && angle.abs() <= T::from_f64(2.0 * crate::simd::trig::LIMIT) {
-            let a = [axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()];
-            let q = crate::simd::trig::axis_angle_f32(a, angle.to_f32());
+            use crate::simd::trig::{axis_angle_f32, axis_angle_f32_small, SMALL_ANGLE_F32};
+            let (a, angle) = ([axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()], angle.to_f32());
+            let q = if angle.abs() <= SMALL_ANGLE_F32 {
+                axis_angle_f32_small(a, angle)
+            } else {
+                axis_angle_f32(a, angle)
+            };
             return Self::from_array(q.map(|v| T::from_f64(v as f64)));
         }
         let (s, c) = (angle * T::HALF).sin_cos();
@@ -234,5 +244,66 @@ impl<T: Real> Quaternion<T> {
         }
         // atan2 is accurate for tiny n, so θ/n = 2 atan2(n, w)/n is too.
         v * (T::TWO * n.atan2(q.w) / n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::simd::trig::{sin_cos_ref, SMALL_ANGLE_F32};
+    use crate::test_util::xorshift;
+    use crate::{DQuat, DVec3, Quat, Vec3};
+
+    /// Unit f32 axes and angles in every range the f32 path treats differently: within ±π (no
+    /// reduction), beyond (reduction, up to 2·LIMIT), the edges of the reduction-free range,
+    /// f32's `PI` (just beyond it), signed zeros and tiny angles.
+    fn cases(seed: u64, n: usize) -> Vec<(Vec3, f32)> {
+        let mut st = seed;
+        let mut u = move || (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+        let edges = [
+            SMALL_ANGLE_F32,
+            -SMALL_ANGLE_F32,
+            core::f32::consts::PI,
+            -core::f32::consts::PI,
+            0.0,
+            -0.0,
+            1e-30,
+        ];
+        (0..n)
+            .map(|i| {
+                let axis = DVec3::new(u(), u(), u()).normalize().cast::<f32>();
+                let angle = match i % 5 {
+                    0 | 1 => (u() * core::f64::consts::PI) as f32,
+                    2 => (u() * 10.0) as f32,
+                    3 => (u() * 2.0e5) as f32,
+                    _ => edges[i / 5 % edges.len()],
+                };
+                (axis, angle)
+            })
+            .collect()
+    }
+
+    /// The f32 path equals its definition bit for bit: the reference sine and cosine of the
+    /// half angle in f64, times the axis in f64, one rounding per component.
+    #[test]
+    fn f32_from_axis_angle_matches_f64_reference_bitwise() {
+        for (axis, angle) in cases(0x5851_f42d_4c95_7f2d, 200_000) {
+            let (s, c) = sin_cos_ref(angle as f64 * 0.5);
+            let a = axis.cast::<f64>();
+            let want = [a.x * s, a.y * s, a.z * s, c].map(|v| v as f32);
+            let got = Quat::from_axis_angle(axis, angle).to_array();
+            assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{axis:?} {angle:e}");
+        }
+    }
+
+    /// Against the f64 rotation of the same f32 inputs: the error stays at the f32 rounding
+    /// of the result, max measured 9.9e-8 rad here over 200,000 (docs/accuracy.md: 9.8e-8 over 1M random).
+    #[test]
+    fn f32_from_axis_angle_accuracy() {
+        let mut worst = 0.0f64;
+        for (axis, angle) in cases(0x1405_7b7e_f767_814f, 200_000) {
+            let reference = DQuat::from_axis_angle(axis.cast::<f64>(), angle as f64);
+            worst = worst.max(Quat::from_axis_angle(axis, angle).cast::<f64>().angle_between(reference));
+        }
+        assert!(worst <= 1.1e-7, "{worst:e}");
     }
 }

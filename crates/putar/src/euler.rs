@@ -341,10 +341,16 @@ impl<T: Real> Quaternion<T> {
             // f32: the three half-angle sines and cosines in f64 (`simd::trig`: two lanes and
             // one, no library call; the library's f64 ones beyond its range, for NaN and ±∞),
             // the product in f64, one rounding per component.
-            use crate::simd::trig::{sin_cos1, sin_cos2, LIMIT};
+            use crate::simd::trig::{sin_cos1, sin_cos1_small, sin_cos2, sin_cos2_small, LIMIT, SMALL};
             let h = [f0.1.to_f64() * 0.5, f1.1.to_f64() * 0.5, f2.1.to_f64() * 0.5];
-            // `&`, not `&&`: one test of three compares (false for NaN and ±∞).
-            let hs = if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
+            // `&`, not `&&`: one test of three compares (false for NaN and ±∞). Angles within
+            // ±π, the usual range, skip the reduction (same bits, a third shorter dependency
+            // chain); the branch goes the same way for a caller's angles most of the time.
+            let hs = if (h[0].abs() <= SMALL) & (h[1].abs() <= SMALL) & (h[2].abs() <= SMALL) {
+                let (s, c) = sin_cos2_small([h[0], h[1]]);
+                let (s2, c2) = sin_cos1_small(h[2]);
+                [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
+            } else if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
                 let (s, c) = sin_cos2([h[0], h[1]]);
                 let (s2, c2) = sin_cos1(h[2]);
                 [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
@@ -532,4 +538,74 @@ fn decompose_rescaled<T: Real, const I: usize, const J: usize, const K: usize>(
     }
     // Dividing by the largest component brings 2|q|² into [2, 8]: no second rescale.
     decompose::<T, I, J, K>(q / m, intrinsic)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simd::trig::{sin_cos_ref, SMALL_ANGLE_F32};
+    use crate::test_util::xorshift;
+    use crate::{DQuat, Quat};
+
+    /// f32 angles in every range the f32 path treats differently: within ±π (no reduction),
+    /// beyond it (reduction), near 2·LIMIT, mixed triples, the edges of the reduction-free
+    /// range (f32's `PI` is just beyond it), signed zeros and tiny values.
+    fn angle_triples(seed: u64, n: usize) -> Vec<[f32; 3]> {
+        let mut st = seed;
+        let edges = [
+            SMALL_ANGLE_F32,
+            -SMALL_ANGLE_F32,
+            core::f32::consts::PI,
+            -core::f32::consts::PI,
+            0.0,
+            -0.0,
+            1e-30,
+        ];
+        (0..n)
+            .map(|i| {
+                let mut a = [0.0f32; 3];
+                for (j, v) in a.iter_mut().enumerate() {
+                    let u = (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+                    *v = match (i + j) % 5 {
+                        0 | 1 => (u * core::f64::consts::PI) as f32,
+                        2 => (u * 10.0) as f32,
+                        3 => (u * 2.0e5) as f32,
+                        _ => edges[(xorshift(&mut st) % edges.len() as u64) as usize],
+                    };
+                }
+                a
+            })
+            .collect()
+    }
+
+    /// The f32 path equals its definition bit for bit in every sequence: the reference sine
+    /// and cosine of each half angle in f64, the f64 product, one rounding per component.
+    #[test]
+    fn f32_from_euler_matches_f64_reference_bitwise() {
+        for (s, seq) in EulerSeq::ALL.into_iter().enumerate() {
+            for a in angle_triples(0x9e37_79b9_7f4a_7c15 ^ s as u64, 20_000) {
+                let (f0, f1, f2) = if seq.intrinsic { (0, 1, 2) } else { (2, 1, 0) };
+                let axes = (seq.axes[f0], seq.axes[f1], seq.axes[f2]);
+                let h = [f0, f1, f2].map(|k| sin_cos_ref(a[k] as f64 * 0.5));
+                let q = compose_axes::<f64>(axes, h).to_array().map(|v| v as f32);
+                let got = Quat::from_euler(seq, a).to_array();
+                assert_eq!(got.map(f32::to_bits), q.map(f32::to_bits), "{seq} {a:?}");
+            }
+        }
+    }
+
+    /// Against the f64 rotation of the same f32 angles: the rotation error stays at the f32
+    /// rounding of the result, max measured 9.6e-8 rad here (docs/accuracy.md: 9.9e-8 over 1M)
+    /// with angles in every range above.
+    #[test]
+    fn f32_from_euler_accuracy() {
+        let mut worst = 0.0f64;
+        for (s, seq) in EulerSeq::ALL.into_iter().enumerate() {
+            for a in angle_triples(0x2545_f491_4f6c_dd1d ^ s as u64, 20_000) {
+                let reference = DQuat::from_euler(seq, a.map(|v| v as f64));
+                worst = worst.max(Quat::from_euler(seq, a).cast::<f64>().angle_between(reference));
+            }
+        }
+        assert!(worst <= 1.1e-7, "{worst:e}");
+    }
 }

@@ -1304,6 +1304,14 @@ pub(crate) mod trig {
     /// 1.5·2^52: x/π + MAGIC rounds to an integer k (ties to even) held in the low mantissa
     /// bits (bit 0 of the pattern is k's parity), for |x/π| < 2^51.
     const MAGIC: f64 = 6_755_399_441_055_744.0;
+    /// Up to this |x| (π/2 rounded down), x/π rounds to at most ½ and the tie goes to even,
+    /// so the reference's k is +0, r = x − (+0) − (+0) = x (also for −0) and nothing is
+    /// negated: the `_small` forms skip those five dependent operations, same bits. Euler and
+    /// axis angles within ±π, the usual range, have their halves here.
+    pub(crate) const SMALL: f64 = core::f64::consts::FRAC_PI_2;
+    /// The largest f32 angle whose half is within [`SMALL`] (π rounded down to f32; f32's
+    /// `PI` is above π).
+    pub(crate) const SMALL_ANGLE_F32: f32 = 3.141_592_5;
 
     /// Terms per polynomial.
     const N: usize = 6;
@@ -1374,19 +1382,37 @@ pub(crate) mod trig {
     /// lane for lane.
     #[inline(always)]
     pub(crate) fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+        sin_cos2_in::<true>(x)
+    }
+
+    /// [`sin_cos2`] for |x| ≤ [`SMALL`] each: the same bits without the reduction.
+    #[inline(always)]
+    pub(crate) fn sin_cos2_small(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+        sin_cos2_in::<false>(x)
+    }
+
+    /// [`sin_cos2`] (`REDUCE`) or [`sin_cos2_small`].
+    #[inline(always)]
+    fn sin_cos2_in<const REDUCE: bool>(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers, the load reads
         // the 16 bytes of `x` and the two stores write the 16 bytes of `s` and of `c`.
         unsafe {
             use core::arch::x86_64::*;
             let x = _mm_loadu_pd(x.as_ptr());
-            let magic = _mm_set1_pd(MAGIC);
-            let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(FRAC_1_PI)), magic);
-            let k = _mm_sub_pd(t, magic);
-            let r = _mm_sub_pd(
-                _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(PI_HI))),
-                _mm_mul_pd(k, _mm_set1_pd(PI_LO)),
-            );
+            let (r, flip) = if REDUCE {
+                let magic = _mm_set1_pd(MAGIC);
+                let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(FRAC_1_PI)), magic);
+                let k = _mm_sub_pd(t, magic);
+                let r = _mm_sub_pd(
+                    _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(PI_HI))),
+                    _mm_mul_pd(k, _mm_set1_pd(PI_LO)),
+                );
+                // Odd k: bit 0 of t's pattern, moved to the sign bit.
+                (r, _mm_castsi128_pd(_mm_slli_epi64::<63>(_mm_castpd_si128(t))))
+            } else {
+                (x, _mm_setzero_pd())
+            };
             let z = _mm_mul_pd(r, r);
             let add = |a, b| _mm_add_pd(a, b);
             let mul = |a, b| _mm_mul_pd(a, b);
@@ -1399,11 +1425,14 @@ pub(crate) mod trig {
                 _mm_sub_pd(_mm_set1_pd(1.0), _mm_mul_pd(_mm_set1_pd(0.5), z)),
                 _mm_mul_pd(_mm_mul_pd(z, z), pc),
             );
-            // Odd k: bit 0 of t's pattern, moved to the sign bit.
-            let flip = _mm_castsi128_pd(_mm_slli_epi64::<63>(_mm_castpd_si128(t)));
             let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
-            _mm_storeu_pd(s.as_mut_ptr(), _mm_xor_pd(sv, flip));
-            _mm_storeu_pd(c.as_mut_ptr(), _mm_xor_pd(cv, flip));
+            if REDUCE {
+                _mm_storeu_pd(s.as_mut_ptr(), _mm_xor_pd(sv, flip));
+                _mm_storeu_pd(c.as_mut_ptr(), _mm_xor_pd(cv, flip));
+            } else {
+                _mm_storeu_pd(s.as_mut_ptr(), sv);
+                _mm_storeu_pd(c.as_mut_ptr(), cv);
+            }
             (s, c)
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -1422,7 +1451,7 @@ pub(crate) mod trig {
         unsafe {
             use core::arch::x86_64::*;
             let mut out = [0.0; 2];
-            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd(x));
+            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd_in::<true>(x));
             (out[0], out[1])
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -1431,21 +1460,46 @@ pub(crate) mod trig {
         }
     }
 
-    /// (sin x, cos x) in the two lanes of one register: the reduction in scalar, then both
-    /// polynomials as one Estrin evaluation on (sine, cosine) coefficient pairs, then one
-    /// sign for both. The reference's operations lane for lane.
+    /// [`sin_cos1`] for |x| ≤ [`SMALL`]: the same bits without the reduction.
+    #[inline(always)]
+    pub(crate) fn sin_cos1_small(x: f64) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: as in `sin_cos1`.
+        unsafe {
+            use core::arch::x86_64::*;
+            let mut out = [0.0; 2];
+            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd_in::<false>(x));
+            (out[0], out[1])
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            sin_cos_ref(x)
+        }
+    }
+
+    /// (sin x, cos x) in the two lanes of one register: the reduction in scalar (when
+    /// `REDUCE`; else |x| ≤ [`SMALL`] is the caller's promise and r = x), then both
+    /// polynomials as one Estrin evaluation on (sine, cosine) coefficient pairs, then one sign
+    /// for both. The reference's operations lane for lane.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub(crate) fn sin_cos1_pd(x: f64) -> core::arch::x86_64::__m128d {
+    fn sin_cos1_pd_in<const REDUCE: bool>(x: f64) -> core::arch::x86_64::__m128d {
         // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
         unsafe {
             use core::arch::x86_64::*;
             let x = _mm_set_sd(x);
-            let magic = _mm_set_sd(MAGIC);
-            let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(FRAC_1_PI)), magic);
-            let k = _mm_sub_sd(t, magic);
-            let r =
-                _mm_sub_sd(_mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(PI_HI))), _mm_mul_sd(k, _mm_set_sd(PI_LO)));
+            let (r, t) = if REDUCE {
+                let magic = _mm_set_sd(MAGIC);
+                let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(FRAC_1_PI)), magic);
+                let k = _mm_sub_sd(t, magic);
+                let r = _mm_sub_sd(
+                    _mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(PI_HI))),
+                    _mm_mul_sd(k, _mm_set_sd(PI_LO)),
+                );
+                (r, t)
+            } else {
+                (x, x)
+            };
             let z = _mm_mul_sd(r, r);
             let zz = _mm_unpacklo_pd(z, z);
             // (r, 1 − z/2) + (r·z, z·z)·(S(z), C(z)).
@@ -1456,6 +1510,9 @@ pub(crate) mod trig {
             let v = _mm_add_pd(a, _mm_mul_pd(b, p));
             // The sine takes the sign of r (also −0); lane 1 of the mask is clear.
             let v = _mm_or_pd(v, _mm_and_pd(a, _mm_set_pd(0.0, -0.0)));
+            if !REDUCE {
+                return v;
+            }
             // Odd k negates both: bit 0 of t's pattern, moved to the sign bit of both lanes.
             let flip = _mm_slli_epi64::<63>(_mm_castpd_si128(_mm_unpacklo_pd(t, t)));
             _mm_xor_pd(v, _mm_castsi128_pd(flip))
@@ -1467,6 +1524,19 @@ pub(crate) mod trig {
     /// that rounding but for one f64 rounding).
     #[inline(always)]
     pub(crate) fn axis_angle_f32(a: [f32; 3], angle: f32) -> [f32; 4] {
+        axis_angle_f32_in::<true>(a, angle)
+    }
+
+    /// [`axis_angle_f32`] for |angle| ≤ [`SMALL_ANGLE_F32`] (|h| ≤ [`SMALL`]): the same bits
+    /// without the reduction.
+    #[inline(always)]
+    pub(crate) fn axis_angle_f32_small(a: [f32; 3], angle: f32) -> [f32; 4] {
+        axis_angle_f32_in::<false>(a, angle)
+    }
+
+    /// [`axis_angle_f32`] (`REDUCE`) or [`axis_angle_f32_small`].
+    #[inline(always)]
+    fn axis_angle_f32_in<const REDUCE: bool>(a: [f32; 3], angle: f32) -> [f32; 4] {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: SSE2 is x86-64 baseline; the loads read the 8 bytes of a[0..2] and the 4 of
         // a[2], the store writes the 16 bytes of `out` (all unaligned).
@@ -1476,7 +1546,7 @@ pub(crate) mod trig {
             // would merge into its destination register: a false dependency).
             let za = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(angle)));
             let h = _mm_mul_pd(_mm_unpackhi_pd(za, za), _mm_set1_pd(0.5));
-            let sc = sin_cos1_pd(_mm_cvtsd_f64(h));
+            let sc = sin_cos1_pd_in::<REDUCE>(_mm_cvtsd_f64(h));
             let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
             let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(sc, sc));
             // (a_z, 1)·(sin, cos).
@@ -1550,6 +1620,56 @@ pub(crate) mod trig {
                 let want =
                     [axis[0] as f64 * rs, axis[1] as f64 * rs, axis[2] as f64 * rs, rc].map(|v| v as f32);
                 assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "x = {:e}", p[0]);
+            }
+        }
+
+        /// The reduction-free forms equal the reference bit for bit over the whole of
+        /// |x| ≤ SMALL: uniform, the ends ±SMALL and the doubles just inside them, near ±π/4,
+        /// tiny, subnormal and signed zeros; so do the f32 axis–angle forms up to
+        /// ±SMALL_ANGLE_F32, which is the largest f32 whose half is within SMALL.
+        #[test]
+        fn small_forms_match_reference_bitwise() {
+            let below = |x: f64| f64::from_bits(x.to_bits() - 1);
+            let mut xs = vec![SMALL, -SMALL, below(SMALL), -below(SMALL), 0.0, -0.0, 5e-324, -1e-300];
+            xs.extend((1..=64).map(|i| core::f64::consts::FRAC_PI_4 + (i as f64 - 32.0) * 1e-12));
+            let mut st = 0x6a09_e667_f3bc_c909u64;
+            for i in 0..300_000 {
+                let u = (next(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+                xs.push(if i % 3 == 0 {
+                    u * SMALL
+                } else if i % 3 == 1 {
+                    u * 1e-6
+                } else {
+                    SMALL - u.abs() * 1e-9
+                });
+            }
+            // The promise the forms rely on: k = 0, no sign flip, r = x.
+            for &x in &xs {
+                assert!(x.abs() <= SMALL);
+                let t = x * FRAC_1_PI + MAGIC;
+                assert_eq!(t.to_bits(), MAGIC.to_bits(), "x = {x:e}");
+            }
+            let bits = |(s, c): (f64, f64)| (s.to_bits(), c.to_bits());
+            for p in xs.chunks_exact(2) {
+                let (s, c) = sin_cos2_small([p[0], p[1]]);
+                for j in 0..2 {
+                    let want = bits(sin_cos_ref(p[j]));
+                    assert_eq!(bits((s[j], c[j])), want, "x = {:e}", p[j]);
+                    assert_eq!(bits(sin_cos1_small(p[j])), want, "x = {:e}", p[j]);
+                }
+            }
+            let top = SMALL_ANGLE_F32;
+            assert!(top as f64 * 0.5 <= SMALL && f32::from_bits(top.to_bits() + 1) as f64 * 0.5 > SMALL);
+            let mut angles: Vec<f32> =
+                vec![top, -top, f32::from_bits(top.to_bits() - 1), 0.0, -0.0, 1e-45, -1e-30];
+            angles.extend(xs.iter().map(|&x| (2.0 * x) as f32).filter(|a| a.abs() <= top));
+            for (i, &angle) in angles.iter().enumerate() {
+                let axis = [0.6 - (i % 7) as f32 * 0.1, -0.48, 0.64];
+                let (rs, rc) = sin_cos_ref(angle as f64 * 0.5);
+                let want =
+                    [axis[0] as f64 * rs, axis[1] as f64 * rs, axis[2] as f64 * rs, rc].map(|v| v as f32);
+                let got = axis_angle_f32_small(axis, angle);
+                assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "angle = {angle:e}");
             }
         }
 
