@@ -340,22 +340,24 @@ impl<T: Real> Quaternion<T> {
         if core::mem::size_of::<T>() == 4 {
             // f32: the three half-angle sines and cosines in f64 (`simd::trig`: two lanes and
             // one, no library call; the library's f64 ones beyond its range, for NaN and ±∞),
-            // the product in f64, one rounding per component.
-            use crate::simd::trig::{sin_cos1, sin_cos1_small, sin_cos2, sin_cos2_small, LIMIT, SMALL};
-            let h = [f0.1.to_f64() * 0.5, f1.1.to_f64() * 0.5, f2.1.to_f64() * 0.5];
+            // the product in f64, one rounding per component. The trig forms take the whole
+            // angles and return 2·sin, 2·cos for the first two factors and sin/4, cos/4 for the
+            // third: exact power-of-two scalings that cancel in the product, so the halving is
+            // off the dependency chain and the bits are those of the unscaled values.
+            use crate::simd::trig::{half_sin_cos1_scaled, half_sin_cos2_x2, LIMIT, SMALL};
+            let a = [f0.1.to_f64(), f1.1.to_f64(), f2.1.to_f64()];
+            let (small, limit) = (2.0 * SMALL, 2.0 * LIMIT);
             // `&`, not `&&`: one test of three compares (false for NaN and ±∞). Angles within
-            // ±π, the usual range, skip the reduction (same bits, a third shorter dependency
-            // chain); the branch goes the same way for a caller's angles most of the time.
-            let hs = if (h[0].abs() <= SMALL) & (h[1].abs() <= SMALL) & (h[2].abs() <= SMALL) {
-                let (s, c) = sin_cos2_small([h[0], h[1]]);
-                let (s2, c2) = sin_cos1_small(h[2]);
-                [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
-            } else if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
-                let (s, c) = sin_cos2([h[0], h[1]]);
-                let (s2, c2) = sin_cos1(h[2]);
-                [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
+            // ±π, the usual range, skip the reduction (same bits, a shorter dependency chain);
+            // the branch goes the same way for a caller's angles most of the time.
+            let hs = if (a[0].abs() <= small) & (a[1].abs() <= small) & (a[2].abs() <= small) {
+                let (s, c) = half_sin_cos2_x2::<false>([a[0], a[1]]);
+                [(s[0], c[0]), (s[1], c[1]), half_sin_cos1_scaled::<false, true>(a[2])]
+            } else if (a[0].abs() <= limit) & (a[1].abs() <= limit) & (a[2].abs() <= limit) {
+                let (s, c) = half_sin_cos2_x2::<true>([a[0], a[1]]);
+                [(s[0], c[0]), (s[1], c[1]), half_sin_cos1_scaled::<true, true>(a[2])]
             } else {
-                h.map(Real::sin_cos)
+                a.map(|v| Real::sin_cos(v * 0.5))
             };
             let q = compose_axes::<f64>(axes, hs);
             return Self::from_xyzw(T::from_f64(q.x), T::from_f64(q.y), T::from_f64(q.z), T::from_f64(q.w));

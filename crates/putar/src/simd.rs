@@ -1378,51 +1378,72 @@ pub(crate) mod trig {
         (f64::from_bits(s.to_bits() ^ flip), f64::from_bits(c.to_bits() ^ flip))
     }
 
-    /// (sin, cos) of two arguments at once, each |x| ≤ [`LIMIT`]: the reference's operations
-    /// lane for lane.
-    #[inline(always)]
-    pub(crate) fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-        sin_cos2_in::<true>(x)
+    /// `c` (highest degree first) for the argument 4z instead of z, times `f`: c_j·f/4^j.
+    /// Powers of two only: evaluated at 4z, every step of the Estrin evaluation is the
+    /// reference's step at z scaled exactly (for f32-derived arguments every product that is
+    /// not absorbed by a larger term stays above f64's subnormal range).
+    #[cfg(target_arch = "x86_64")]
+    macro_rules! scaled {
+        ($c:expr, $f:expr) => {
+            [
+                $c[0] * ($f / 1024.0),
+                $c[1] * ($f / 256.0),
+                $c[2] * ($f / 64.0),
+                $c[3] * ($f / 16.0),
+                $c[4] * ($f / 4.0),
+                $c[5] * $f,
+            ]
+        };
     }
 
-    /// [`sin_cos2`] for |x| ≤ [`SMALL`] each: the same bits without the reduction.
-    #[inline(always)]
-    pub(crate) fn sin_cos2_small(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-        sin_cos2_in::<false>(x)
-    }
+    // The forms below take whole angles a = 2x, so no halving sits at the head of the chain:
+    // with R = 2r and Z = R² = 4z (both exact), F·sin x = (F/2)·R + (R·Z)·(F/8)·S(Z/4) and
+    // F·cos x = (F − (F/8)·Z) + Z²·(F/16)·C(Z/4): the reference's operations scaled by powers
+    // of two, so F times the reference's bits. F = 2 for the two-lane form and the axis–angle
+    // kernel, F = ¼ for the third Euler factor (2·2·¼ leaves the product unscaled).
+    #[cfg(target_arch = "x86_64")]
+    const SIN_X2: [f64; N] = scaled!(SIN, 0.25);
+    #[cfg(target_arch = "x86_64")]
+    const COS_X2: [f64; N] = scaled!(COS, 0.125);
+    #[cfg(target_arch = "x86_64")]
+    const SIN_Q: [f64; N] = scaled!(SIN, 1.0 / 32.0);
+    #[cfg(target_arch = "x86_64")]
+    const COS_Q: [f64; N] = scaled!(COS, 1.0 / 64.0);
 
-    /// [`sin_cos2`] (`REDUCE`) or [`sin_cos2_small`].
+    /// (2·sin(a/2), 2·cos(a/2)) of two f32 angles (as f64) at once, each |a| ≤ 2·[`LIMIT`]
+    /// (≤ 2·[`SMALL`] without `REDUCE`): twice the reference's bits for a/2, lane for lane.
     #[inline(always)]
-    fn sin_cos2_in<const REDUCE: bool>(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    pub(crate) fn half_sin_cos2_x2<const REDUCE: bool>(a: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers, the load reads
-        // the 16 bytes of `x` and the two stores write the 16 bytes of `s` and of `c`.
+        // the 16 bytes of `a` and the two stores write the 16 bytes of `s` and of `c`.
         unsafe {
             use core::arch::x86_64::*;
-            let x = _mm_loadu_pd(x.as_ptr());
+            let a = _mm_loadu_pd(a.as_ptr());
             let (r, flip) = if REDUCE {
+                // The reference's reduction of a/2, doubled: k = round(a/2π), R = 2r.
                 let magic = _mm_set1_pd(MAGIC);
-                let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(FRAC_1_PI)), magic);
+                let t = _mm_add_pd(_mm_mul_pd(a, _mm_set1_pd(0.5 * FRAC_1_PI)), magic);
                 let k = _mm_sub_pd(t, magic);
                 let r = _mm_sub_pd(
-                    _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(PI_HI))),
-                    _mm_mul_pd(k, _mm_set1_pd(PI_LO)),
+                    _mm_sub_pd(a, _mm_mul_pd(k, _mm_set1_pd(2.0 * PI_HI))),
+                    _mm_mul_pd(k, _mm_set1_pd(2.0 * PI_LO)),
                 );
                 // Odd k: bit 0 of t's pattern, moved to the sign bit.
                 (r, _mm_castsi128_pd(_mm_slli_epi64::<63>(_mm_castpd_si128(t))))
             } else {
-                (x, _mm_setzero_pd())
+                (a, _mm_setzero_pd())
             };
             let z = _mm_mul_pd(r, r);
             let add = |a, b| _mm_add_pd(a, b);
             let mul = |a, b| _mm_mul_pd(a, b);
-            let ps = estrin(z, SIN.map(|c| _mm_set1_pd(c)), add, mul);
-            let pc = estrin(z, COS.map(|c| _mm_set1_pd(c)), add, mul);
-            let sign = _mm_set1_pd(-0.0);
-            // sin r has the sign of r, also for r = −0 (where the sum alone gives +0).
-            let sv = _mm_or_pd(_mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), ps)), _mm_and_pd(r, sign));
+            let ps = estrin(z, SIN_X2.map(|c| _mm_set1_pd(c)), add, mul);
+            let pc = estrin(z, COS_X2.map(|c| _mm_set1_pd(c)), add, mul);
+            // The sine has the sign of R, also for R = −0 (where the sum alone gives +0).
+            let sign = _mm_and_pd(r, _mm_set1_pd(-0.0));
+            let sv = _mm_or_pd(_mm_add_pd(r, _mm_mul_pd(_mm_mul_pd(r, z), ps)), sign);
             let cv = _mm_add_pd(
-                _mm_sub_pd(_mm_set1_pd(1.0), _mm_mul_pd(_mm_set1_pd(0.5), z)),
+                _mm_sub_pd(_mm_set1_pd(2.0), _mm_mul_pd(_mm_set1_pd(0.25), z)),
                 _mm_mul_pd(_mm_mul_pd(z, z), pc),
             );
             let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
@@ -1437,8 +1458,77 @@ pub(crate) mod trig {
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
-            let (a, b) = (sin_cos_ref(x[0]), sin_cos_ref(x[1]));
-            ([a.0, b.0], [a.1, b.1])
+            let (p, q) = (sin_cos_ref(a[0] * 0.5), sin_cos_ref(a[1] * 0.5));
+            ([2.0 * p.0, 2.0 * q.0], [2.0 * p.1, 2.0 * q.1])
+        }
+    }
+
+    /// (F·sin(a/2), F·cos(a/2)) of one f32 angle (as f64), F = ¼ when `QUARTER`, else 2;
+    /// |a| ≤ 2·[`LIMIT`] (≤ 2·[`SMALL`] without `REDUCE`): F times the reference's bits.
+    #[inline(always)]
+    pub(crate) fn half_sin_cos1_scaled<const REDUCE: bool, const QUARTER: bool>(a: f64) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers and the store
+        // writes the 16 bytes of `out` (unaligned).
+        unsafe {
+            use core::arch::x86_64::*;
+            let mut out = [0.0; 2];
+            _mm_storeu_pd(out.as_mut_ptr(), half_sin_cos1_pd::<REDUCE, QUARTER>(a));
+            (out[0], out[1])
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let f = if QUARTER { 0.25 } else { 2.0 };
+            let (s, c) = sin_cos_ref(a * 0.5);
+            (f * s, f * c)
+        }
+    }
+
+    /// [`half_sin_cos1_scaled`] in the two lanes of one register: `sin_cos1_pd_in` scaled.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn half_sin_cos1_pd<const REDUCE: bool, const QUARTER: bool>(a: f64) -> core::arch::x86_64::__m128d {
+        // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+        unsafe {
+            use core::arch::x86_64::*;
+            let x = _mm_set_sd(a);
+            let (r, t) = if REDUCE {
+                let magic = _mm_set_sd(MAGIC);
+                let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(0.5 * FRAC_1_PI)), magic);
+                let k = _mm_sub_sd(t, magic);
+                let r = _mm_sub_sd(
+                    _mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(2.0 * PI_HI))),
+                    _mm_mul_sd(k, _mm_set_sd(2.0 * PI_LO)),
+                );
+                (r, t)
+            } else {
+                (x, x)
+            };
+            let z = _mm_mul_sd(r, r);
+            let zz = _mm_unpacklo_pd(z, z);
+            // (F/2·R, F − F/8·Z) + (R·Z, Z·Z)·(F/8·S(Z/4), F/16·C(Z/4)).
+            let lead = if QUARTER {
+                let c = _mm_sub_sd(_mm_set_sd(0.25), _mm_mul_sd(_mm_set_sd(1.0 / 32.0), z));
+                _mm_unpacklo_pd(_mm_mul_sd(r, _mm_set_sd(0.125)), c)
+            } else {
+                _mm_unpacklo_pd(r, _mm_sub_sd(_mm_set_sd(2.0), _mm_mul_sd(_mm_set_sd(0.25), z)))
+            };
+            let b = _mm_mul_pd(_mm_unpacklo_pd(r, z), zz);
+            let pairs: [__m128d; N] = if QUARTER {
+                core::array::from_fn(|i| _mm_set_pd(COS_Q[i], SIN_Q[i]))
+            } else {
+                core::array::from_fn(|i| _mm_set_pd(COS_X2[i], SIN_X2[i]))
+            };
+            let p = estrin(zz, pairs, |a, b| _mm_add_pd(a, b), |a, b| _mm_mul_pd(a, b));
+            let v = _mm_add_pd(lead, _mm_mul_pd(b, p));
+            // The sine takes the sign of R (also −0); lane 1 of the mask is clear.
+            let v = _mm_or_pd(v, _mm_and_pd(lead, _mm_set_pd(0.0, -0.0)));
+            if !REDUCE {
+                return v;
+            }
+            // Odd k negates both: bit 0 of t's pattern, moved to the sign bit of both lanes.
+            let flip = _mm_slli_epi64::<63>(_mm_castpd_si128(_mm_unpacklo_pd(t, t)));
+            _mm_xor_pd(v, _mm_castsi128_pd(flip))
         }
     }
 
@@ -1545,12 +1635,14 @@ pub(crate) mod trig {
             // (a_z, angle) converted as one whole-register cvtps2pd (a cvtss2sd of the angle
             // would merge into its destination register: a false dependency).
             let za = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(angle)));
-            let h = _mm_mul_pd(_mm_unpackhi_pd(za, za), _mm_set1_pd(0.5));
-            let sc = sin_cos1_pd_in::<REDUCE>(_mm_cvtsd_f64(h));
+            // (2 sin h, 2 cos h) from the whole angle; the halving goes on the other factor,
+            // off the chain: (a/2)·(2 sin h) = a·sin h exactly.
+            let sc = half_sin_cos1_pd::<REDUCE, false>(_mm_cvtsd_f64(_mm_unpackhi_pd(za, za)));
+            let half = _mm_set1_pd(0.5);
             let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
-            let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(sc, sc));
-            // (a_z, 1)·(sin, cos).
-            let hi = _mm_mul_pd(_mm_move_sd(_mm_set1_pd(1.0), za), sc);
+            let lo = _mm_mul_pd(_mm_mul_pd(lo, half), _mm_unpacklo_pd(sc, sc));
+            // (a_z/2, 1/2)·(2 sin, 2 cos).
+            let hi = _mm_mul_pd(_mm_mul_pd(_mm_move_sd(_mm_set1_pd(1.0), za), half), sc);
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
             out
@@ -1595,23 +1687,34 @@ pub(crate) mod trig {
                 .collect()
         }
 
-        /// The SIMD forms equal the scalar reference bit for bit, and so does the f32
-        /// axis–angle kernel.
+        /// Bits of (sin, cos).
+        fn bits((s, c): (f64, f64)) -> (u64, u64) {
+            (s.to_bits(), c.to_bits())
+        }
+
+        /// The scaled forms at the whole angle 2x against F times the reference at x, F = 2
+        /// and ¼ (exact scalings, so the reference's bits scaled).
+        fn check_scaled<const REDUCE: bool>(p: [f64; 2]) {
+            let (s, c) = half_sin_cos2_x2::<REDUCE>([2.0 * p[0], 2.0 * p[1]]);
+            for j in 0..2 {
+                let (rs, rc) = sin_cos_ref(p[j]);
+                assert_eq!(bits((s[j], c[j])), bits((2.0 * rs, 2.0 * rc)), "x = {:e}", p[j]);
+                let two = half_sin_cos1_scaled::<REDUCE, false>(2.0 * p[j]);
+                assert_eq!(bits(two), bits((2.0 * rs, 2.0 * rc)), "x = {:e}", p[j]);
+                let quarter = half_sin_cos1_scaled::<REDUCE, true>(2.0 * p[j]);
+                assert_eq!(bits(quarter), bits((0.25 * rs, 0.25 * rc)), "x = {:e}", p[j]);
+            }
+        }
+
+        /// The SIMD forms equal the scalar reference bit for bit (the scaled ones scaled), and
+        /// so does the f32 axis–angle kernel.
         #[test]
         fn simd_forms_match_reference_bitwise() {
             let a = args(0x9e37_79b9_7f4a_7c15, 200_000);
             for p in a.chunks_exact(2) {
-                let (s, c) = sin_cos2([p[0], p[1]]);
-                for j in 0..2 {
-                    let (rs, rc) = sin_cos_ref(p[j]);
-                    assert_eq!(
-                        (s[j].to_bits(), c[j].to_bits()),
-                        (rs.to_bits(), rc.to_bits()),
-                        "x = {:e}",
-                        p[j]
-                    );
-                    let (s1, c1) = sin_cos1(p[j]);
-                    assert_eq!((s1.to_bits(), c1.to_bits()), (rs.to_bits(), rc.to_bits()), "x = {:e}", p[j]);
+                check_scaled::<true>([p[0], p[1]]);
+                for &x in p {
+                    assert_eq!(bits(sin_cos1(x)), bits(sin_cos_ref(x)), "x = {x:e}");
                 }
                 let axis = [p[1] as f32 * 0.25, -0.5, 0.75];
                 let angle = p[0] as f32;
@@ -1649,14 +1752,13 @@ pub(crate) mod trig {
                 let t = x * FRAC_1_PI + MAGIC;
                 assert_eq!(t.to_bits(), MAGIC.to_bits(), "x = {x:e}");
             }
-            let bits = |(s, c): (f64, f64)| (s.to_bits(), c.to_bits());
-            for p in xs.chunks_exact(2) {
-                let (s, c) = sin_cos2_small([p[0], p[1]]);
-                for j in 0..2 {
-                    let want = bits(sin_cos_ref(p[j]));
-                    assert_eq!(bits((s[j], c[j])), want, "x = {:e}", p[j]);
-                    assert_eq!(bits(sin_cos1_small(p[j])), want, "x = {:e}", p[j]);
-                }
+            for &x in &xs {
+                assert_eq!(bits(sin_cos1_small(x)), bits(sin_cos_ref(x)), "x = {x:e}");
+            }
+            // The scaled forms promise f32-derived whole angles: no subnormal halves.
+            let f32_like: Vec<f64> = xs.iter().copied().filter(|x| *x == 0.0 || x.abs() >= 1e-45).collect();
+            for p in f32_like.chunks_exact(2) {
+                check_scaled::<false>([p[0], p[1]]);
             }
             let top = SMALL_ANGLE_F32;
             assert!(top as f64 * 0.5 <= SMALL && f32::from_bits(top.to_bits() + 1) as f64 * 0.5 > SMALL);
