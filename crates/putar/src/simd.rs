@@ -50,13 +50,7 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         let b01 = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(b.as_ptr() as *const f64)));
         let a2 = _mm_cvtps_pd(_mm_load_ss(&a[2]));
         let b2 = _mm_cvtps_pd(_mm_load_ss(&b[2]));
-        // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
-        let cxy = _mm_sub_pd(
-            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
-            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
-        );
-        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
-        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        let (cxy, cz) = cross_pd(a01, a2, b01, b2);
         // |a|², |b|² and a·b, each as (x0·y0 + x2·y2) + x1·y1 in the low lane (one shuffle
         // each: the kernel is bound by the shuffle port).
         let (aa, bb, d) = (dot3_sd(a01, a2, a01, a2), dot3_sd(b01, b2, b01, b2), dot3_sd(a01, a2, b01, b2));
@@ -131,13 +125,7 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         if _mm_movemask_pd(ok) != 0b11 {
             return None;
         }
-        // (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz); cz = ax·by − ay·bx.
-        let cxy = _mm_sub_pd(
-            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
-            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
-        );
-        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
-        let cz = _mm_sub_sd(t, _mm_unpackhi_pd(t, t));
+        let (cxy, cz) = cross_pd(a01, a2, b01, b2);
         // a·b and |c|², each as (x0·y0 + x2·y2) + x1·y1.
         let ab = _mm_mul_pd(a01, b01);
         let d = _mm_add_sd(_mm_add_sd(ab, _mm_mul_sd(a2, b2)), _mm_unpackhi_pd(ab, ab));
@@ -161,6 +149,29 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         _mm_storeu_pd(out.as_mut_ptr(), lo);
         _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
         Some(out)
+    }
+}
+
+/// a × b for a = (ax, ay) ‖ (az, ·) and b likewise: ((cx, cy), (cz, ·)) with
+/// (cx, cy) = (ay, az)·(bz, bx) − (az, ax)·(by, bz) and cz = ax·by − ay·bx (the from-to and
+/// unit-vector kernels' operation order).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn cross_pd(
+    a01: core::arch::x86_64::__m128d,
+    a2: core::arch::x86_64::__m128d,
+    b01: core::arch::x86_64::__m128d,
+    b2: core::arch::x86_64::__m128d,
+) -> (core::arch::x86_64::__m128d, core::arch::x86_64::__m128d) {
+    // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+    unsafe {
+        use core::arch::x86_64::*;
+        let cxy = _mm_sub_pd(
+            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(b2, b01)),
+            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(b01, b2)),
+        );
+        let t = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(b01, b01));
+        (cxy, _mm_sub_sd(t, _mm_unpackhi_pd(t, t)))
     }
 }
 
@@ -204,13 +215,7 @@ fn from_unit_core_f64(
         if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH * _mm_cvtsd_f64(l)) {
             return None;
         }
-        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
-        let cxy = _mm_sub_pd(
-            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
-            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
-        );
-        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
-        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let (cxy, cz) = cross_pd(a01, a2, h01, h2);
         let lhh = _mm_mul_sd(l, hh);
         let n = _mm_sqrt_sd(lhh, lhh);
         let inv = _mm_div_sd(_mm_set_sd(1.0), n);
@@ -242,13 +247,7 @@ fn from_unit_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH) {
             return None;
         }
-        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
-        let cxy = _mm_sub_pd(
-            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
-            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
-        );
-        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
-        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let (cxy, cz) = cross_pd(a01, a2, h01, h2);
         let n = _mm_sqrt_sd(hh, hh);
         let inv = _mm_div_sd(_mm_set_sd(1.0), n);
         let inv = _mm_unpacklo_pd(inv, inv);
@@ -280,13 +279,7 @@ fn from_unit_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
         if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH) {
             return None;
         }
-        // (cx, cy) = (ay, az)·(hz, hx) − (az, ax)·(hy, hz); cz = ax·hy − ay·hx.
-        let cxy = _mm_sub_pd(
-            _mm_mul_pd(_mm_shuffle_pd::<0b01>(a01, a2), _mm_shuffle_pd::<0b00>(h2, h01)),
-            _mm_mul_pd(_mm_shuffle_pd::<0b00>(a2, a01), _mm_shuffle_pd::<0b01>(h01, h2)),
-        );
-        let u = _mm_mul_pd(a01, _mm_shuffle_pd::<0b01>(h01, h01));
-        let cz = _mm_sub_sd(u, _mm_unpackhi_pd(u, u));
+        let (cxy, cz) = cross_pd(a01, a2, h01, h2);
         let n = _mm_sqrt_sd(hh, hh);
         let inv = _mm_div_sd(_mm_set_sd(1.0), n);
         let inv = _mm_unpacklo_pd(inv, inv);
