@@ -255,7 +255,7 @@ impl<T: Real> Quaternion<T> {
 
 #[cfg(test)]
 mod tests {
-    use crate::simd::trig::{sin_cos_ref, SMALL_ANGLE_F32};
+    use crate::simd::trig::sin_cos_ref;
     use crate::test_util::xorshift;
     use crate::{DQuat, DVec3, Quat, Vec3};
 
@@ -265,15 +265,7 @@ mod tests {
     fn cases(seed: u64, n: usize) -> Vec<(Vec3, f32)> {
         let mut st = seed;
         let mut u = move || (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
-        let edges = [
-            SMALL_ANGLE_F32,
-            -SMALL_ANGLE_F32,
-            core::f32::consts::PI,
-            -core::f32::consts::PI,
-            0.0,
-            -0.0,
-            1e-30,
-        ];
+        let edges = crate::test_util::F32_TRIG_EDGES;
         (0..n)
             .map(|i| {
                 let axis = DVec3::new(u(), u(), u()).normalize().cast::<f32>();

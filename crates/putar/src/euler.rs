@@ -545,7 +545,7 @@ fn decompose_rescaled<T: Real, const I: usize, const J: usize, const K: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::simd::trig::{sin_cos_ref, SMALL_ANGLE_F32};
+    use crate::simd::trig::sin_cos_ref;
     use crate::test_util::xorshift;
     use crate::{DQuat, Quat};
 
@@ -554,15 +554,7 @@ mod tests {
     /// range (f32's `PI` is just beyond it), signed zeros and tiny values.
     fn angle_triples(seed: u64, n: usize) -> Vec<[f32; 3]> {
         let mut st = seed;
-        let edges = [
-            SMALL_ANGLE_F32,
-            -SMALL_ANGLE_F32,
-            core::f32::consts::PI,
-            -core::f32::consts::PI,
-            0.0,
-            -0.0,
-            1e-30,
-        ];
+        let edges = crate::test_util::F32_TRIG_EDGES;
         (0..n)
             .map(|i| {
                 let mut a = [0.0f32; 3];

@@ -17,3 +17,15 @@ pub(crate) fn xorshift(state: &mut u64) -> u64 {
 pub(crate) fn same_bits<T: Real, const N: usize>(a: [T; N], b: [T; N]) -> bool {
     (0..N).all(|k| a[k].to_bits_u64() == b[k].to_bits_u64() || (a[k].is_nan() && b[k].is_nan()))
 }
+
+/// f32 angles at the edges of the f32 sine/cosine paths: the reduction-free range's ends
+/// (f32's `PI` is just beyond them), signed zeros and a tiny angle.
+pub(crate) const F32_TRIG_EDGES: [f32; 7] = [
+    crate::simd::trig::SMALL_ANGLE_F32,
+    -crate::simd::trig::SMALL_ANGLE_F32,
+    core::f32::consts::PI,
+    -core::f32::consts::PI,
+    0.0,
+    -0.0,
+    1e-30,
+];
