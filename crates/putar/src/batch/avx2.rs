@@ -113,6 +113,40 @@ macro_rules! int_unpack {
     }};
 }
 
+/// Registers `c` whose low halves belong at 16-byte slot k and high halves at slot N + k of
+/// the output (the layout `store_halves!` writes) as the N whole 32-byte registers of slots
+/// (2j, 2j + 1), for the streaming stores, which want whole aligned registers. `$perm` is
+/// `_mm256_permute2f128_ps` or `_pd`.
+macro_rules! whole_of_halves {
+    ($perm:ident, $c:expr, 3) => {{
+        let c = $c;
+        [$perm::<0x20>(c[0], c[1]), $perm::<0x30>(c[2], c[0]), $perm::<0x31>(c[1], c[2])]
+    }};
+    ($perm:ident, $c:expr, 4) => {{
+        let c = $c;
+        [
+            $perm::<0x20>(c[0], c[1]),
+            $perm::<0x20>(c[2], c[3]),
+            $perm::<0x31>(c[0], c[1]),
+            $perm::<0x31>(c[2], c[3]),
+        ]
+    }};
+    ($perm:ident, $c:expr, 9) => {{
+        let c = $c;
+        [
+            $perm::<0x20>(c[0], c[1]),
+            $perm::<0x20>(c[2], c[3]),
+            $perm::<0x20>(c[4], c[5]),
+            $perm::<0x20>(c[6], c[7]),
+            $perm::<0x30>(c[8], c[0]),
+            $perm::<0x31>(c[1], c[2]),
+            $perm::<0x31>(c[3], c[4]),
+            $perm::<0x31>(c[5], c[6]),
+            $perm::<0x31>(c[7], c[8]),
+        ]
+    }};
+}
+
 /// 4×4 transpose within each 128-bit half (its own inverse).
 #[inline(always)]
 fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
@@ -265,11 +299,7 @@ impl Lanes for F32x8 {
         // Halves go to f32 0 (a.lo), 4 (b.lo), 8 (c.lo), 12 (a.hi), 16 (b.hi), 20 (c.hi):
         // paired into whole 32-byte stores, which fill the write-combining buffers in half the
         // stores of 16-byte ones.
-        let s = avx!([
-            _mm256_permute2f128_ps::<0x20>(a, b),
-            _mm256_permute2f128_ps::<0x30>(c, a),
-            _mm256_permute2f128_ps::<0x31>(b, c),
-        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [a, b, c], 3));
         // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
         // invariant.
@@ -287,12 +317,7 @@ impl Lanes for F32x8 {
         let [r0, r1, r2, r3] = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
         // Row k holds quaternion k (low half) and k + 4 (high half): pair the halves of
         // neighbouring rows into whole 32-byte stores of quaternions 2j, 2j + 1.
-        let s = avx!([
-            _mm256_permute2f128_ps::<0x20>(r0, r1),
-            _mm256_permute2f128_ps::<0x20>(r2, r3),
-            _mm256_permute2f128_ps::<0x31>(r0, r1),
-            _mm256_permute2f128_ps::<0x31>(r2, r3),
-        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [r0, r1, r2, r3], 4));
         // SAFETY: 32 f32 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
         unsafe {
@@ -309,17 +334,7 @@ impl Lanes for F32x8 {
         let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
         // Chunk h's low half goes to f32 4h, its high half to 36 + 4h: paired into whole
         // 32-byte stores (f32 8j..8j+8), the middle one straddling the two halves.
-        let s = avx!([
-            _mm256_permute2f128_ps::<0x20>(c[0], c[1]),
-            _mm256_permute2f128_ps::<0x20>(c[2], c[3]),
-            _mm256_permute2f128_ps::<0x20>(c[4], c[5]),
-            _mm256_permute2f128_ps::<0x20>(c[6], c[7]),
-            _mm256_permute2f128_ps::<0x30>(c[8], c[0]),
-            _mm256_permute2f128_ps::<0x31>(c[1], c[2]),
-            _mm256_permute2f128_ps::<0x31>(c[3], c[4]),
-            _mm256_permute2f128_ps::<0x31>(c[5], c[6]),
-            _mm256_permute2f128_ps::<0x31>(c[7], c[8]),
-        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, c, 9));
         // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
         // invariant.
@@ -622,11 +637,7 @@ impl Lanes for F64x4 {
             _mm256_shuffle_pd::<0b1010>(z, x),
             _mm256_shuffle_pd::<0b1111>(y, z),
         ]);
-        let s = avx!([
-            _mm256_permute2f128_pd::<0x20>(c[0], c[1]),
-            _mm256_permute2f128_pd::<0x30>(c[2], c[0]),
-            _mm256_permute2f128_pd::<0x31>(c[1], c[2]),
-        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 3));
         // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
         // invariant.
@@ -650,12 +661,7 @@ impl Lanes for F64x4 {
             _mm256_unpackhi_pd(x, y),
             _mm256_unpackhi_pd(z, w),
         ]);
-        let s = avx!([
-            _mm256_permute2f128_pd::<0x20>(c[0], c[1]),
-            _mm256_permute2f128_pd::<0x20>(c[2], c[3]),
-            _mm256_permute2f128_pd::<0x31>(c[0], c[1]),
-            _mm256_permute2f128_pd::<0x31>(c[2], c[3]),
-        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 4));
         // SAFETY: 16 f64 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
         unsafe {
@@ -706,17 +712,7 @@ impl Lanes for F64x4 {
         // Pair h's low half goes to f64 2h, its high half to 18 + 2h (as in store_mat3):
         // paired into whole 32-byte stores (f64 4j..4j+4), the middle one straddling the
         // two halves.
-        let s = avx!([
-            _mm256_permute2f128_pd::<0x20>(c[0], c[1]),
-            _mm256_permute2f128_pd::<0x20>(c[2], c[3]),
-            _mm256_permute2f128_pd::<0x20>(c[4], c[5]),
-            _mm256_permute2f128_pd::<0x20>(c[6], c[7]),
-            _mm256_permute2f128_pd::<0x30>(c[8], c[0]),
-            _mm256_permute2f128_pd::<0x31>(c[1], c[2]),
-            _mm256_permute2f128_pd::<0x31>(c[3], c[4]),
-            _mm256_permute2f128_pd::<0x31>(c[5], c[6]),
-            _mm256_permute2f128_pd::<0x31>(c[7], c[8]),
-        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 9));
         // SAFETY: 36 f64 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
         // invariant.
