@@ -486,7 +486,9 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
     let ncd = c * c + d * d;
     let n2 = nab + ncd; // 2|q|²
     if !(n2 >= T::TINY_SQUARED && n2 <= T::HUGE_SQUARED) {
-        return decompose_rescaled::<T, I, J, K>(q, intrinsic);
+        // Unpacked here so the result is merged in registers (see `decompose_rescaled`).
+        let [a0, a1, a2, lock] = decompose_rescaled::<T, I, J, K>(q.x, q.y, q.z, q.w, intrinsic);
+        return ([a0, a1, a2], lock != T::ZERO);
     }
     // β = 2 atan2(|(c, d)|, |(a, b)|) ∈ [0, π]: accurate everywhere, unlike acos/asin.
     let beta = T::TWO * ncd.sqrt().atan2_fast(nab.sqrt());
@@ -519,17 +521,27 @@ fn decompose<T: Real, const I: usize, const J: usize, const K: usize>(
 }
 
 /// [`decompose`] for quaternions whose squared norm would overflow or underflow (and for zero,
-/// NaN or infinite ones, which have no angles: NaN out).
+/// NaN or infinite ones, which have no angles: NaN out). The components come as separate
+/// arguments, which travel in registers: a quaternion argument is passed through memory, and
+/// that copy made the hot path reload its input from the stack (a store-forwarding stall).
+/// The result is the three angles and the lock flag as 0 or 1 in one array: returned as
+/// `([T; 3], bool)` it was written straight into the caller's result, so the hot path stored
+/// its angles there too, one by one, and a caller copying the tuple with wider loads stalled.
 #[cold]
 #[inline(never)]
 fn decompose_rescaled<T: Real, const I: usize, const J: usize, const K: usize>(
-    q: Quaternion<T>,
+    x: T,
+    y: T,
+    z: T,
+    w: T,
     intrinsic: bool,
-) -> ([T; 3], bool) {
+) -> [T; 4] {
+    let q = Quaternion::from_xyzw(x, y, z, w);
     let m = q.max_abs();
     if !(m > T::ZERO) || !m.is_finite() || q.is_nan() {
-        return ([T::NAN; 3], false);
+        return [T::NAN, T::NAN, T::NAN, T::ZERO];
     }
     // Dividing by the largest component brings 2|q|² into [2, 8]: no second rescale.
-    decompose::<T, I, J, K>(q / m, intrinsic)
+    let ([a0, a1, a2], lock) = decompose::<T, I, J, K>(q / m, intrinsic);
+    [a0, a1, a2, if lock { T::ONE } else { T::ZERO }]
 }
