@@ -464,8 +464,9 @@ fn libm_angles(q: DQuat, seq: EulerSeq) -> [f64; 3] {
 #[test]
 fn f64_angles_agree_with_libm_atan2() {
     // Random rotations and rotations 1e-6…1e-2 rad from gimbal lock (outside the lock band):
-    // every angle within 4 ulp of π (ulp(π) = 2ε) of the libm computation (measured 6.7e-16,
-    // 1.5 ulp).
+    // every angle within 1.5 ulp of π (ulp(π) = 2ε) of the libm computation (measured
+    // 4.4e-16, 1 ulp; the half-angle form of β, 2 atan2(√ncd, √nab) with the polynomial,
+    // measured 8.9e-16 here).
     let mut rng = Rng(77);
     let mut worst = 0f64;
     for seq in EulerSeq::ALL {
@@ -487,5 +488,5 @@ fn f64_angles_agree_with_libm_atan2() {
         }
     }
     println!("f64 to_euler vs libm atan2: max difference {worst:e} rad");
-    assert!(worst <= 8.0 * f64::EPSILON, "{worst:e}");
+    assert!(worst <= 3.0 * f64::EPSILON, "{worst:e}");
 }

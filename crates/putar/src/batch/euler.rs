@@ -279,13 +279,12 @@ pub(crate) fn to_euler_one_f64<const I: usize, const J: usize, const K: usize>(
     if !(f64::VEC_MIN..=f64::VEC_MAX).contains(&n2) {
         return None;
     }
-    // β = 2 atan2(√ncd, √nab), the scalar form: both roots in one `sqrtpd`, which starts
-    // as soon as the norms are known (the vector path's double-angle form waits for a product
-    // first, and this path is bound by the latency of β's chain).
-    let [rc, ra] = F64x2::new(ncd, nab).sqrt().to_array();
-    let (yb, xb) = (F64x2::splat(rc), F64x2::splat(ra));
+    // β = atan2(2 √(nab ncd), nab − ncd), as the vector path. (2 atan2(√ncd, √nab) from one
+    // `sqrtpd` of both norms starts the chain earlier, but doubling the arc tangent doubles
+    // its error: 8.9e-16 rad from libm's angles instead of 4.4e-16.)
+    let (yb, xb) = (F64x2::splat(2.0 * (nab * ncd).sqrt()), F64x2::splat(nab - ncd));
     let rb = atan2_reduce(yb, xb);
-    let beta = 2.0 * atan2_finish(rb, rb.num / rb.den, yb, xb).to_array()[0];
+    let beta = atan2_finish(rb, rb.num / rb.den, yb, xb).to_array()[0];
     let (lo, hi) = lock_band::<f64>();
     let y = F64x2::new(a * d + b * c, b * c - a * d);
     let x = F64x2::new(a * c - b * d, a * c + b * d);
