@@ -261,6 +261,35 @@ fn scale_invariance_and_nan() {
 }
 
 #[test]
+fn rescaled_gimbal_lock_keeps_its_flag() {
+    // The rescaling path (squared norm out of range) hands its lock flag back through the
+    // angle array: a locked rotation at a huge or tiny scale must still say locked, with the
+    // unit quaternion's angles, and an unlocked one must not.
+    for seq in EulerSeq::ALL {
+        let (lo, _) = middle_range(seq);
+        let q = DQuat::from_euler(seq, [0.7, lo, 0.0]);
+        let (a, lock) = q.to_euler(seq);
+        assert!(lock, "{seq}: {a:?}");
+        for scale in [1e-200, 1e-160, 1e160, 1e200] {
+            let (b, lock) = (q * scale).to_euler(seq);
+            assert!(lock && b[2] == 0.0, "{seq} × {scale:e}: {b:?}");
+            assert!((0..3).all(|i| angle_diff(a[i], b[i]) < 1e-14), "{seq} × {scale:e}: {b:?} vs {a:?}");
+        }
+        let q32 = Quat::from_euler(seq, [0.7, lo as f32, 0.0]);
+        let (a32, lock) = q32.to_euler(seq);
+        assert!(lock, "{seq}: {a32:?}");
+        for scale in [1e-30f32, 1e-25, 1e25, 1e30] {
+            let (b, lock) = (q32 * scale).to_euler(seq);
+            assert!(lock && b[2] == 0.0, "{seq} × {scale:e}: {b:?}");
+            assert!(
+                (0..3).all(|i| angle_diff(a32[i] as f64, b[i] as f64) < 1e-6),
+                "{seq} × {scale:e}: {b:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn f32_round_trip() {
     let mut rng = Rng(99);
     let mut worst = 0.0f64;
