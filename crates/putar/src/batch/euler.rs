@@ -260,20 +260,13 @@ pub(crate) fn to_euler_one_f64<const I: usize, const J: usize, const K: usize>(
     let proper = I == K;
     let k3 = 3 - I - J;
     let even = parity(I, J);
-    // The scalar code's operations (w − qj, qi − qk, qj + w, qk + qi = qi + qk), so the outer
-    // atan2 arguments are bit-identical to its; on (w, qi) and (qj, qk) pairs shuffled from
-    // the quaternion's two halves. (Left to itself the compiler loaded an unaligned pair
-    // across the two stores of the caller's copy, a store-forwarding stall at the head of
-    // this latency-bound chain.)
-    let (lo, hi) = F64x2::quat_halves(&q);
-    let wi = F64x2::pick(lo, hi, 3, I);
-    let jk = F64x2::pick(lo, hi, J, k3);
-    let jk = if even { jk } else { jk.xor(F64x2::new(0.0, -0.0)) };
-    let (ab, cd) = if proper { (wi, jk) } else { (wi - jk, jk + wi) };
-    let ([a, b], [c, d]) = (ab.to_array(), cd.to_array());
-    let ([aa, bb], [cc, dd]) = ((ab * ab).to_array(), (cd * cd).to_array());
-    let nab = aa + bb;
-    let ncd = cc + dd;
+    let v = [q.x, q.y, q.z];
+    let (w, qi, qj) = (q.w, v[I], v[J]);
+    let qk = if even { v[k3] } else { -v[k3] };
+    // The scalar code's operations, so the outer atan2 arguments are bit-identical to its.
+    let (a, b, c, d) = if proper { (w, qi, qj, qk) } else { (w - qj, qi - qk, qj + w, qi + qk) };
+    let nab = a * a + b * b;
+    let ncd = c * c + d * d;
     let n2 = nab + ncd;
     // Written as "in range" so NaN fails it.
     if !(f64::VEC_MIN..=f64::VEC_MAX).contains(&n2) {

@@ -37,26 +37,6 @@ impl F64x2 {
     pub(crate) fn to_array(self) -> [f64; 2] {
         [sse!(_mm_cvtsd_f64(self.0)), sse!(_mm_cvtsd_f64(_mm_unpackhi_pd(self.0, self.0)))]
     }
-    /// The quaternion's halves (x, y) and (z, w), two 16-byte loads.
-    #[inline(always)]
-    pub(crate) fn quat_halves(q: &Quaternion<f64>) -> (Self, Self) {
-        let p = q as *const Quaternion<f64> as *const f64;
-        // SAFETY: a repr(C) quaternion is 4 contiguous f64; unaligned loads of [0..2], [2..4].
-        unsafe { (F64x2(_mm_loadu_pd(p)), F64x2(_mm_loadu_pd(p.add(2)))) }
-    }
-    /// Lanes (v[i], v[j]) of v = (lo, hi) = (x, y, z, w), one shuffle; `i`, `j` < 4 are
-    /// constants at the call sites, so the matches fold away.
-    #[inline(always)]
-    pub(crate) fn pick(lo: Self, hi: Self, i: usize, j: usize) -> Self {
-        let a = if i < 2 { lo.0 } else { hi.0 };
-        let b = if j < 2 { lo.0 } else { hi.0 };
-        F64x2(match (i % 2, j % 2) {
-            (0, 0) => sse!(_mm_shuffle_pd::<0b00>(a, b)),
-            (1, 0) => sse!(_mm_shuffle_pd::<0b01>(a, b)),
-            (0, _) => sse!(_mm_shuffle_pd::<0b10>(a, b)),
-            _ => sse!(_mm_shuffle_pd::<0b11>(a, b)),
-        })
-    }
 }
 
 /// `_mm_shuffle_ps` immediate: lanes i0, i1 from the first operand, i2, i3 from the second.
