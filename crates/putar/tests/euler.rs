@@ -261,6 +261,35 @@ fn scale_invariance_and_nan() {
 }
 
 #[test]
+fn rescaled_gimbal_lock_keeps_its_flag() {
+    // The rescaling path (squared norm out of range) hands its lock flag back through the
+    // angle array: a locked rotation at a huge or tiny scale must still say locked, with the
+    // unit quaternion's angles, and an unlocked one must not.
+    for seq in EulerSeq::ALL {
+        let (lo, _) = middle_range(seq);
+        let q = DQuat::from_euler(seq, [0.7, lo, 0.0]);
+        let (a, lock) = q.to_euler(seq);
+        assert!(lock, "{seq}: {a:?}");
+        for scale in [1e-200, 1e-160, 1e160, 1e200] {
+            let (b, lock) = (q * scale).to_euler(seq);
+            assert!(lock && b[2] == 0.0, "{seq} × {scale:e}: {b:?}");
+            assert!((0..3).all(|i| angle_diff(a[i], b[i]) < 1e-14), "{seq} × {scale:e}: {b:?} vs {a:?}");
+        }
+        let q32 = Quat::from_euler(seq, [0.7, lo as f32, 0.0]);
+        let (a32, lock) = q32.to_euler(seq);
+        assert!(lock, "{seq}: {a32:?}");
+        for scale in [1e-30f32, 1e-25, 1e25, 1e30] {
+            let (b, lock) = (q32 * scale).to_euler(seq);
+            assert!(lock && b[2] == 0.0, "{seq} × {scale:e}: {b:?}");
+            assert!(
+                (0..3).all(|i| angle_diff(a32[i] as f64, b[i] as f64) < 1e-6),
+                "{seq} × {scale:e}: {b:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn f32_round_trip() {
     let mut rng = Rng(99);
     let mut worst = 0.0f64;
@@ -464,8 +493,9 @@ fn libm_angles(q: DQuat, seq: EulerSeq) -> [f64; 3] {
 #[test]
 fn f64_angles_agree_with_libm_atan2() {
     // Random rotations and rotations 1e-6…1e-2 rad from gimbal lock (outside the lock band):
-    // every angle within 4 ulp of π (ulp(π) = 2ε) of the libm computation (measured 6.7e-16,
-    // 1.5 ulp).
+    // every angle within 1.5 ulp of π (ulp(π) = 2ε) of the libm computation (measured
+    // 4.4e-16, 1 ulp; the half-angle form of β, 2 atan2(√ncd, √nab) with the polynomial,
+    // measured 8.9e-16 here).
     let mut rng = Rng(77);
     let mut worst = 0f64;
     for seq in EulerSeq::ALL {
@@ -487,5 +517,5 @@ fn f64_angles_agree_with_libm_atan2() {
         }
     }
     println!("f64 to_euler vs libm atan2: max difference {worst:e} rad");
-    assert!(worst <= 8.0 * f64::EPSILON, "{worst:e}");
+    assert!(worst <= 3.0 * f64::EPSILON, "{worst:e}");
 }

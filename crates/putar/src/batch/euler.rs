@@ -272,7 +272,9 @@ pub(crate) fn to_euler_one_f64<const I: usize, const J: usize, const K: usize>(
     if !(f64::VEC_MIN..=f64::VEC_MAX).contains(&n2) {
         return None;
     }
-    // β = atan2(2 √(nab ncd), nab − ncd), as the vector path.
+    // β = atan2(2 √(nab ncd), nab − ncd), as the vector path. (2 atan2(√ncd, √nab) from one
+    // `sqrtpd` of both norms starts the chain earlier, but doubling the arc tangent doubles
+    // its error: 8.9e-16 rad from libm's angles instead of 4.4e-16.)
     let (yb, xb) = (F64x2::splat(2.0 * (nab * ncd).sqrt()), F64x2::splat(nab - ncd));
     let rb = atan2_reduce(yb, xb);
     let beta = atan2_finish(rb, rb.num / rb.den, yb, xb).to_array()[0];
