@@ -40,7 +40,7 @@ pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
 fn half_sin_cos<T: Real>(angle: T) -> (T, T) {
     match half_sin_cos_f32(angle) {
         Some((s, c)) => (T::from_f64(s), T::from_f64(c)),
-        None => (angle * T::HALF).sin_cos(),
+        None => (angle * T::HALF).sin_cos_fast(),
     }
 }
 
@@ -72,7 +72,8 @@ impl<T: Real> Quaternion<T> {
             let q = crate::simd::trig::axis_angle_f32(a, angle.to_f32());
             return Self::from_array(q.map(|v| T::from_f64(v as f64)));
         }
-        let (s, c) = (angle * T::HALF).sin_cos();
+        // f64 (and f32 beyond the f32 kernel's range): `Real::sin_cos_fast`.
+        let (s, c) = (angle * T::HALF).sin_cos_fast();
         Self::from_scalar_vector(c, axis * s)
     }
 
@@ -214,7 +215,7 @@ impl<T: Real> Quaternion<T> {
             let c = T::ONE - t2 / T::from_f64(8.0) + t2 * t2 / T::from_f64(384.0);
             return Self::from_scalar_vector(c, v * k);
         }
-        let (s, c) = (theta * T::HALF).sin_cos();
+        let (s, c) = (theta * T::HALF).sin_cos_fast();
         Self::from_scalar_vector(c, v * (s / theta))
     }
 

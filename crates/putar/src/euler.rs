@@ -337,25 +337,33 @@ impl<T: Real> Quaternion<T> {
             ((seq.axes[2], angles[2]), (seq.axes[1], angles[1]), (seq.axes[0], angles[0]))
         };
         let axes = (f0.0, f1.0, f2.0);
-        if core::mem::size_of::<T>() == 4 {
-            // f32: the three half-angle sines and cosines in f64 (`simd::trig`: two lanes and
-            // one, no library call; the library's f64 ones beyond its range, for NaN and ±∞),
-            // the product in f64, one rounding per component.
+        // The three half-angle sines and cosines in f64, two lanes and one, no library call
+        // (the library's f64 ones beyond the kernels' range, for NaN and ±∞), then the product
+        // in f64: for f32 `simd::trig` and one rounding per component, for f64 `simd::trig64`
+        // (within 1 ulp of the exact values).
+        let h = [f0.1.to_f64() * 0.5, f1.1.to_f64() * 0.5, f2.1.to_f64() * 0.5];
+        let hs = if core::mem::size_of::<T>() == 4 {
             use crate::simd::trig::{sin_cos1, sin_cos2, LIMIT};
-            let h = [f0.1.to_f64() * 0.5, f1.1.to_f64() * 0.5, f2.1.to_f64() * 0.5];
             // `&`, not `&&`: one test of three compares (false for NaN and ±∞).
-            let hs = if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
+            if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
                 let (s, c) = sin_cos2([h[0], h[1]]);
                 let (s2, c2) = sin_cos1(h[2]);
                 [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
             } else {
                 h.map(Real::sin_cos)
-            };
-            let q = compose_axes::<f64>(axes, hs);
-            return Self::from_xyzw(T::from_f64(q.x), T::from_f64(q.y), T::from_f64(q.z), T::from_f64(q.w));
-        }
-        let h = [(f0.1 * T::HALF).sin_cos(), (f1.1 * T::HALF).sin_cos(), (f2.1 * T::HALF).sin_cos()];
-        compose_axes::<T>(axes, h)
+            }
+        } else {
+            use crate::simd::trig64::{sin_cos, sin_cos1, sin_cos2, LIMIT};
+            if (h[0].abs() <= LIMIT) & (h[1].abs() <= LIMIT) & (h[2].abs() <= LIMIT) {
+                let (s, c) = sin_cos2([h[0], h[1]]);
+                let (s2, c2) = sin_cos1(h[2]);
+                [(s[0], c[0]), (s[1], c[1]), (s2, c2)]
+            } else {
+                h.map(sin_cos)
+            }
+        };
+        let q = compose_axes::<f64>(axes, hs);
+        Self::from_xyzw(T::from_f64(q.x), T::from_f64(q.y), T::from_f64(q.z), T::from_f64(q.w))
     }
 
     /// Euler angles (radians) of the rotation in the convention `seq`, in the order of the

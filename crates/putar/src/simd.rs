@@ -1587,6 +1587,470 @@ pub(crate) mod trig {
     }
 }
 
+/// Full-precision f64 sine and cosine for the f64 single-rotation constructors
+/// (`from_euler`, `from_axis_angle`, `from_rotation_x/y/z`, rotation vectors, `exp`, `powf`):
+/// within 1 ulp of the correctly rounded result for |x| ≤ [`LIMIT`](trig64::LIMIT), without
+/// a library call. x = k·π/2 + r, |r| ≤ π/4, with π/2 in four parts (three of at most 33
+/// significant bits, so k times each is exact for |k| < 2^20, and a 53-bit tail): r comes out
+/// as a double-double (r, e), good to about 2^-135 absolute, enough for the arguments nearest a
+/// multiple of π/2. Then sin and cos of r + e by the classic degree-13 and degree-14 minimax
+/// kernels (published fdlibm coefficients, polynomial error below 2^-57), and the quadrant
+/// (k mod 4) by a lane swap and two sign flips, selected with masks, no branches. Two
+/// arguments per SSE2 register on x86-64, or one argument with its sine and cosine in the two
+/// lanes; the scalar reference does the same operations in the same order, so every form
+/// gives the same bits. A separate block from `trig` (the f32 kernels' reduction by π and
+/// 7e-14 polynomials stay as they are).
+pub(crate) mod trig64 {
+    /// Beyond this |x| (and for NaN or ±∞) callers use the library's sine and cosine: below
+    /// it |k| < 2^20, where the reduction's products are exact.
+    pub(crate) const LIMIT: f64 = 1.0e6;
+    /// 2/π.
+    const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+    /// 1.5·2^52: x·2/π + MAGIC rounds to an integer k (ties to even) held in the low
+    /// mantissa bits (the low two bits of the pattern are k mod 4), for |x·2/π| < 2^51.
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    /// π/2 = P1 + P2 + P3 + P3T to about 7e-49: P1, P2, P3 are the leading 33 bits of what is
+    /// left at each step (31, 32 and 28 significant bits), P3T the rounded rest (published
+    /// fdlibm constants, checked with 400-bit arithmetic).
+    const P1: f64 = 1.570_796_326_734_125_6;
+    const P2: f64 = 6.077_100_506_303_966e-11;
+    const P3: f64 = 2.022_266_248_711_166_5e-21;
+    const P3T: f64 = 8.478_427_660_368_9e-32;
+    /// sin r = r + r³·S(r²) on |r| ≤ π/4, S lowest degree first (fdlibm's `__kernel_sin`
+    /// coefficients; relative error of the polynomial 3.9e-18 ≈ 2^-57.9, measured with
+    /// 200-bit arithmetic).
+    const SIN: [f64; 6] = [
+        -1.666_666_666_666_663_2e-1,
+        8.333_333_333_322_49e-3,
+        -1.984_126_982_985_795e-4,
+        2.755_731_370_707_006_8e-6,
+        -2.505_076_025_340_686_3e-8,
+        1.589_690_995_211_55e-10,
+    ];
+    /// cos r = 1 − r²/2 + r⁴·C(r²) on |r| ≤ π/4 (fdlibm's `__kernel_cos` coefficients;
+    /// relative error 1.4e-18 ≈ 2^-59.3).
+    const COS: [f64; 6] = [
+        4.166_666_666_666_660_2e-2,
+        -1.388_888_888_887_411e-3,
+        2.480_158_728_947_673e-5,
+        -2.755_731_435_139_066_3e-7,
+        2.087_572_321_298_175e-9,
+        -1.135_964_755_778_819_5e-11,
+    ];
+
+    /// The arithmetic the reference and the SSE2 forms share: one generic body for both is
+    /// one operation order, hence the same bits.
+    trait Ops: Copy {
+        fn splat(c: f64) -> Self;
+        fn add(self, b: Self) -> Self;
+        fn sub(self, b: Self) -> Self;
+        fn mul(self, b: Self) -> Self;
+    }
+
+    impl Ops for f64 {
+        #[inline(always)]
+        fn splat(c: f64) -> Self {
+            c
+        }
+        #[inline(always)]
+        fn add(self, b: Self) -> Self {
+            self + b
+        }
+        #[inline(always)]
+        fn sub(self, b: Self) -> Self {
+            self - b
+        }
+        #[inline(always)]
+        fn mul(self, b: Self) -> Self {
+            self * b
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    impl Ops for core::arch::x86_64::__m128d {
+        #[inline(always)]
+        fn splat(c: f64) -> Self {
+            // SAFETY: SSE2 is x86-64 baseline; register-only intrinsic.
+            unsafe { core::arch::x86_64::_mm_set1_pd(c) }
+        }
+        #[inline(always)]
+        fn add(self, b: Self) -> Self {
+            // SAFETY: as above.
+            unsafe { core::arch::x86_64::_mm_add_pd(self, b) }
+        }
+        #[inline(always)]
+        fn sub(self, b: Self) -> Self {
+            // SAFETY: as above.
+            unsafe { core::arch::x86_64::_mm_sub_pd(self, b) }
+        }
+        #[inline(always)]
+        fn mul(self, b: Self) -> Self {
+            // SAFETY: as above.
+            unsafe { core::arch::x86_64::_mm_mul_pd(self, b) }
+        }
+    }
+
+    /// x = k·π/2 + (r − lo): returns (t, r, lo) with t = k + MAGIC (k mod 4 in its low
+    /// bits). x − k·P1 is exact (Sterbenz, |k| < 2^20), so are k·P2 and k·P3. Their sum bc
+    /// and its error ebc (exact: |k·P2| ≥ |k·P3|) depend on k only, off the critical path;
+    /// a − bc is an error-free two-sum (r, e1); the errors and the tail k·P3T are gathered in
+    /// `lo` (|lo| < 2^-53, so the kernels need no renormalised pair: the terms they drop are
+    /// of order lo², and at the argument nearest a multiple of π/2 below LIMIT, x = 29·π/2
+    /// rounded, |r| = 6.2e-19, the rounding of `lo` is 2e-23 of r). Written as subtractions
+    /// so that x = −0 keeps r = −0 (every partial is +0 there).
+    #[inline(always)]
+    fn reduce<V: Ops>(x: V) -> (V, V, V) {
+        let magic = V::splat(MAGIC);
+        let t = x.mul(V::splat(FRAC_2_PI)).add(magic);
+        let k = t.sub(magic);
+        let a = x.sub(k.mul(V::splat(P1)));
+        let (b, c) = (k.mul(V::splat(P2)), k.mul(V::splat(P3)));
+        let bc = b.add(c);
+        let ebc = b.sub(bc).add(c);
+        // r + e1 = a − bc exactly (Knuth's two-sum: no condition on the magnitudes, which go
+        // either way when x is near a multiple of π/2).
+        let r = a.sub(bc);
+        let d = r.sub(a);
+        let e1 = a.sub(r.sub(d)).sub(bc.add(d));
+        // r + e1 − ebc − k·P3T = x − k·π/2 (to 2^-157·|k|).
+        let lo = k.mul(V::splat(P3T)).add(ebc).sub(e1);
+        (t, r, lo)
+    }
+
+    /// c[1] + c[2]·z + … + c[5]·z⁴ by Estrin's scheme (two independent pairs, then z² and
+    /// z⁴: a shorter chain than Horner's); `z2` is z·z, which the callers have anyway. c[0]
+    /// is left to [`finish`].
+    #[inline(always)]
+    fn poly<V: Ops>(z: V, z2: V, c: [V; 6]) -> V {
+        let p12 = c[1].add(c[2].mul(z));
+        let p34 = c[3].add(c[4].mul(z));
+        p12.add(z2.mul(p34)).add(z2.mul(z2).mul(c[5]))
+    }
+
+    /// The pieces of sin(r − lo) = A_s + (B_s·S(z) − F_s) and cos(r − lo) = A_c + (B_c·C(z)
+    /// − F_c), z = r² rounded, zl = r² − z (exact, Dekker's split of r into 26-bit halves):
+    /// A_s = r, B_s = r·z, F_s = lo·w − r·zl·S[0] (lo·cos r to first order, and the rounding
+    /// of z in the leading term); A_c = w = 1 − z/2, B_c = z², F_c = (z/2 − (1 − w)) − r·lo +
+    /// zl/2 (minus the rounding error of w, exact, lo·sin r and the rounding of z). Returned
+    /// as (z, z², [A_s, B_s, F_s], [A_c, B_c, F_c]).
+    #[inline(always)]
+    fn pieces<V: Ops>(r: V, lo: V) -> (V, V, [V; 3], [V; 3]) {
+        let z = r.mul(r);
+        let z2 = z.mul(z);
+        let half = V::splat(0.5);
+        let hz = half.mul(z);
+        let one = V::splat(1.0);
+        let w = one.sub(hz);
+        let rs = r.mul(V::splat(134_217_729.0)); // 2^27 + 1
+        let rh = rs.sub(rs.sub(r));
+        let rl = r.sub(rh);
+        let zl = rh.mul(rh).sub(z).add(rh.add(rh).mul(rl)).add(rl.mul(rl));
+        let fs = lo.mul(w).sub(r.mul(zl).mul(V::splat(SIN[0])));
+        let fc = hz.sub(one.sub(w)).sub(r.mul(lo)).add(half.mul(zl));
+        (z, z2, [r, r.mul(z), fs], [w, z2, fc])
+    }
+
+    /// A + (B·c0 + ((B·z)·P − F)), P from [`poly`]: the leading term B·c0 on its own, so
+    /// the rounding errors of the polynomial's sums fall on terms below a tenth of it.
+    #[inline(always)]
+    fn finish<V: Ops>(abf: [V; 3], z: V, c0: V, p: V) -> V {
+        let [a, b, f] = abf;
+        a.add(b.mul(c0).add(b.mul(z).mul(p).sub(f)))
+    }
+
+    const SIGN: u64 = 1 << 63;
+
+    /// The scalar reference: (sin x, cos x) for |x| ≤ [`LIMIT`]. With q = k mod 4, sin x is
+    /// (sin r, cos r, −sin r, −cos r) and cos x is (cos r, −sin r, −cos r, sin r): odd k
+    /// swaps, bit 1 of q negates the sine, bit 1 of q + 1 the cosine. sin r takes the sign of
+    /// r (so sin −0 = −0; elsewhere it has it already).
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    pub(crate) fn sin_cos_ref(x: f64) -> (f64, f64) {
+        let (t, r, lo) = reduce(x);
+        let (z, z2, ps, pc) = pieces(r, lo);
+        let s = finish(ps, z, SIN[0], poly(z, z2, SIN));
+        let c = finish(pc, z, COS[0], poly(z, z2, COS));
+        let s = f64::from_bits(s.to_bits() | (r.to_bits() & SIGN));
+        let q = t.to_bits();
+        let odd = (q & 1).wrapping_neg();
+        let (s, c) = (s.to_bits(), c.to_bits());
+        let (sx, cx) = ((c & odd) | (s & !odd), (s & odd) | (c & !odd));
+        (f64::from_bits(sx ^ ((q << 62) & SIGN)), f64::from_bits(cx ^ ((q.wrapping_add(1) << 62) & SIGN)))
+    }
+
+    /// (sin, cos) of two arguments at once, each |x| ≤ [`LIMIT`]: the reference's operations
+    /// lane for lane.
+    #[inline(always)]
+    pub(crate) fn sin_cos2(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers, the load reads
+        // the 16 bytes of `x` and the two stores write the 16 bytes of `s` and of `c`.
+        unsafe {
+            use core::arch::x86_64::*;
+            let (t, r, lo) = reduce(_mm_loadu_pd(x.as_ptr()));
+            let (z, z2, ps, pc) = pieces(r, lo);
+            let sv = finish(ps, z, _mm_set1_pd(SIN[0]), poly(z, z2, SIN.map(|c| _mm_set1_pd(c))));
+            let cv = finish(pc, z, _mm_set1_pd(COS[0]), poly(z, z2, COS.map(|c| _mm_set1_pd(c))));
+            let sign = _mm_set1_pd(-0.0);
+            let sv = _mm_or_pd(sv, _mm_and_pd(r, sign));
+            let q = _mm_castpd_si128(t);
+            let odd =
+                _mm_castsi128_pd(_mm_sub_epi64(_mm_setzero_si128(), _mm_and_si128(q, _mm_set1_epi64x(1))));
+            let sx = _mm_or_pd(_mm_and_pd(odd, cv), _mm_andnot_pd(odd, sv));
+            let cx = _mm_or_pd(_mm_and_pd(odd, sv), _mm_andnot_pd(odd, cv));
+            let fs = _mm_and_pd(_mm_castsi128_pd(_mm_slli_epi64::<62>(q)), sign);
+            let q1 = _mm_add_epi64(q, _mm_set1_epi64x(1));
+            let fc = _mm_and_pd(_mm_castsi128_pd(_mm_slli_epi64::<62>(q1)), sign);
+            let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
+            _mm_storeu_pd(s.as_mut_ptr(), _mm_xor_pd(sx, fs));
+            _mm_storeu_pd(c.as_mut_ptr(), _mm_xor_pd(cx, fc));
+            (s, c)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let (a, b) = (sin_cos_ref(x[0]), sin_cos_ref(x[1]));
+            ([a.0, b.0], [a.1, b.1])
+        }
+    }
+
+    /// (sin x, cos x) of one argument, |x| ≤ [`LIMIT`]: the same bits as the reference.
+    #[inline(always)]
+    pub(crate) fn sin_cos1(x: f64) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers and the store
+        // writes the 16 bytes of `out` (unaligned).
+        unsafe {
+            use core::arch::x86_64::*;
+            let mut out = [0.0; 2];
+            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd(x));
+            (out[0], out[1])
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            sin_cos_ref(x)
+        }
+    }
+
+    /// (sin x, cos x) in the two lanes of one register: the reduction with x in both lanes,
+    /// then (A_s, A_c) + ((B_s, B_c)·(S, C) − (F_s, F_c)) as one evaluation on coefficient
+    /// pairs, then the quadrant as a conditional lane swap and one sign per lane. The
+    /// reference's operations lane for lane.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn sin_cos1_pd(x: f64) -> core::arch::x86_64::__m128d {
+        // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
+        unsafe {
+            use core::arch::x86_64::*;
+            let (t, r, lo) = reduce(_mm_set1_pd(x));
+            let (z, z2, ps, pc) = pieces(r, lo);
+            let abf =
+                [_mm_unpacklo_pd(ps[0], pc[0]), _mm_unpacklo_pd(ps[1], pc[1]), _mm_unpacklo_pd(ps[2], pc[2])];
+            let pairs = [
+                _mm_set_pd(COS[0], SIN[0]),
+                _mm_set_pd(COS[1], SIN[1]),
+                _mm_set_pd(COS[2], SIN[2]),
+                _mm_set_pd(COS[3], SIN[3]),
+                _mm_set_pd(COS[4], SIN[4]),
+                _mm_set_pd(COS[5], SIN[5]),
+            ];
+            let v = finish(abf, z, pairs[0], poly(z, z2, pairs));
+            // The sine (lane 0) takes the sign of r.
+            let v = _mm_or_pd(v, _mm_and_pd(r, _mm_set_pd(0.0, -0.0)));
+            // t is the same in both lanes: odd k swaps them; (q, q + 1) bit 1 gives the signs.
+            let q = _mm_castpd_si128(t);
+            let odd =
+                _mm_castsi128_pd(_mm_sub_epi64(_mm_setzero_si128(), _mm_and_si128(q, _mm_set1_epi64x(1))));
+            let v = _mm_or_pd(_mm_and_pd(odd, _mm_shuffle_pd::<1>(v, v)), _mm_andnot_pd(odd, v));
+            let q = _mm_add_epi64(q, _mm_set_epi64x(1, 0));
+            let flip = _mm_and_pd(_mm_castsi128_pd(_mm_slli_epi64::<62>(q)), _mm_set1_pd(-0.0));
+            _mm_xor_pd(v, flip)
+        }
+    }
+
+    /// (sin x, cos x) for any x: the kernel for |x| ≤ [`LIMIT`], the library beyond it and
+    /// for NaN and ±∞ (false in the test).
+    #[inline(always)]
+    pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+        if Real::abs(x) <= LIMIT {
+            sin_cos1(x)
+        } else {
+            sin_cos_library(x)
+        }
+    }
+
+    /// The library's (sin x, cos x), out of line: the rare arguments beyond [`LIMIT`].
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn sin_cos_library(x: f64) -> (f64, f64) {
+        Real::sin_cos(x)
+    }
+
+    use crate::Real;
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::test_util::{sin_cos_dd, ulp_error, xorshift};
+
+        /// An f64 mapped to an integer that counts ulps monotonically across zero (±0 both 0).
+        fn ordinal(v: f64) -> i64 {
+            let b = v.to_bits() as i64;
+            if b < 0 {
+                -(b & i64::MAX)
+            } else {
+                b
+            }
+        }
+
+        /// Distance in ulps between two results (NaN only matches NaN).
+        fn ulps(a: f64, b: f64) -> u64 {
+            if a.is_nan() || b.is_nan() {
+                return if a.is_nan() && b.is_nan() { 0 } else { u64::MAX };
+            }
+            ordinal(a).abs_diff(ordinal(b))
+        }
+
+        /// The doubles nearest to k·π/2 for every k up to LIMIT·2/π (and two ulps either
+        /// side), where the reduced argument is smallest and every bit of the reduction
+        /// counts; the same near the odd multiples of π/4, where k switches; and the signed
+        /// zeros, tiny and subnormal arguments, where sin x = x.
+        fn adversarial() -> Vec<f64> {
+            let mut v = vec![0.0, -0.0, 5e-324, -5e-324, 2.2e-308, -1e-300, 1e-20, -1.5e-8, 1e-8, 3e-5];
+            let kmax = (LIMIT * FRAC_2_PI) as i64;
+            for k in 1..=kmax {
+                let kf = k as f64;
+                // k·P1 and k·P2 are exact: the sum is within an ulp of k·π/2.
+                let near = kf * P1 + (kf * P2 + kf * P3);
+                let quarter = (kf + 0.5) * P1 + (kf + 0.5) * P2;
+                for x in [near, quarter] {
+                    for d in -2i64..=2 {
+                        let y = f64::from_bits((x.to_bits() as i64 + d) as u64);
+                        if y <= LIMIT {
+                            v.push(y);
+                            v.push(-y);
+                        }
+                    }
+                }
+            }
+            v
+        }
+
+        /// Uniform arguments in ±1e5 (half of them), ±4, ±1e-3 and ±LIMIT.
+        fn random(seed: u64, n: usize) -> Vec<f64> {
+            let mut st = seed;
+            (0..n)
+                .map(|i| {
+                    let u = (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+                    u * [1e5, 4.0, 1e5, 1e-3, 1e5, LIMIT][i % 6]
+                })
+                .collect()
+        }
+
+        /// The SSE2 forms equal the scalar reference bit for bit on random and adversarial
+        /// arguments.
+        #[test]
+        fn simd_forms_match_reference_bitwise() {
+            let mut a = random(0x9e37_79b9_7f4a_7c15, 400_000);
+            a.extend(adversarial().iter().step_by(7));
+            for p in a.chunks_exact(2) {
+                let (s, c) = sin_cos2([p[0], p[1]]);
+                for j in 0..2 {
+                    let want = sin_cos_ref(p[j]);
+                    let want = (want.0.to_bits(), want.1.to_bits());
+                    assert_eq!((s[j].to_bits(), c[j].to_bits()), want, "x = {:e}", p[j]);
+                    let (s1, c1) = sin_cos1(p[j]);
+                    assert_eq!((s1.to_bits(), c1.to_bits()), want, "x = {:e}", p[j]);
+                }
+            }
+        }
+
+        /// Against glibc's sine and cosine (`std`, within about 0.55 ulp of the exact value):
+        /// at most 1 ulp apart over 10M random arguments in ±1e5 (1M in debug builds) and
+        /// all the adversarial ones, and apart for 1.5% of the random results (2.3% of the
+        /// adversarial ones, half of them near odd multiples of π/4); sin ±0 = ±0, sin x = x
+        /// for tiny and subnormal x, cos = 1 there.
+        #[test]
+        fn sin_cos_within_an_ulp_of_library() {
+            let n = if cfg!(debug_assertions) { 1_000_000 } else { 10_000_000 };
+            // [max ulps, results that differ, results].
+            fn check(x: f64, stats: &mut [u64; 3]) {
+                let (s, c) = sin_cos1(x);
+                let (ds, dc) = (ulps(s, x.sin()), ulps(c, x.cos()));
+                assert!(
+                    ds <= 1 && dc <= 1,
+                    "x = {x:e}: ({s:e}, {c:e}), library ({:e}, {:e})",
+                    x.sin(),
+                    x.cos()
+                );
+                stats[0] = stats[0].max(ds).max(dc);
+                stats[1] += (ds != 0) as u64 + (dc != 0) as u64;
+                stats[2] += 2;
+            }
+            let mut st = 0x2545_f491_4f6c_dd1du64;
+            let (mut rand, mut adv) = ([0u64; 3], [0u64; 3]);
+            for _ in 0..n {
+                check(((xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * 1e5, &mut rand);
+            }
+            for x in adversarial().into_iter().step_by(if cfg!(debug_assertions) { 10 } else { 1 }) {
+                check(x, &mut adv);
+            }
+            std::println!("random [max ulp, differ, results]: {rand:?}; adversarial: {adv:?}");
+            // Measured: 1.52% of the random results and 2.3% of the adversarial ones.
+            assert!(rand[1] * 60 < rand[2], "{} of {} results differ from the library's", rand[1], rand[2]);
+            assert!(adv[1] * 40 < adv[2], "{} of {} results differ from the library's", adv[1], adv[2]);
+            for x in [0.0f64, -0.0, 5e-324, -5e-324, 1e-300, -1e-9] {
+                let (s, c) = sin_cos1(x);
+                assert_eq!((s.to_bits(), c), (x.to_bits(), 1.0), "x = {x:e}");
+            }
+        }
+
+        /// Against a double-double reference (about 2^-104 relative; `test_util`): the
+        /// kernel's error is at most 0.7 ulp (measured 0.684, for the sine kernel near
+        /// |r| = π/4, where the leading term's roundings are largest), over 1M random arguments
+        /// in ±1e5 (200k in debug builds) and the adversarial ones; glibc's is measured
+        /// alongside (0.515) for the record. About 2.1% of the kernel's results are not the
+        /// correctly rounded ones (glibc: 0.1%).
+        #[test]
+        fn sin_cos_within_07_ulp_of_exact() {
+            let n = if cfg!(debug_assertions) { 200_000 } else { 1_000_000 };
+            let mut st = 0x6c07_8965_4f2a_11d3u64;
+            let mut xs: Vec<f64> = (0..n)
+                .map(|_| ((xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * 1e5)
+                .collect();
+            xs.extend(adversarial().iter().step_by(if cfg!(debug_assertions) { 50 } else { 5 }));
+            let (mut mine, mut lib, mut not_cr) = (0.0f64, 0.0f64, 0usize);
+            for &x in &xs {
+                let (s, c) = sin_cos1(x);
+                let (es, ec) = sin_cos_dd(x);
+                for (v, l, e) in [(s, x.sin(), es), (c, x.cos(), ec)] {
+                    let err = ulp_error(v, e);
+                    assert!(err <= 0.7, "x = {x:e}: {v:e} is {err} ulp from {:e} + {:e}", e.0, e.1);
+                    mine = mine.max(err);
+                    lib = lib.max(ulp_error(l, e));
+                    not_cr += (err > 0.5) as usize;
+                }
+            }
+            std::println!(
+                "max error {mine} ulp (glibc {lib}); {not_cr} of {} not correctly rounded",
+                2 * xs.len()
+            );
+            assert!(not_cr * 40 < 2 * xs.len(), "{not_cr} of {} not correctly rounded", 2 * xs.len());
+        }
+
+        /// NaN, ±∞ and arguments beyond LIMIT take the library's values.
+        #[test]
+        fn outside_the_range_is_the_library() {
+            for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1.000_000_1e6, -3e9, 1e300] {
+                let (s, c) = sin_cos(x);
+                let (ws, wc) = Real::sin_cos(x);
+                assert_eq!((ulps(s, ws), ulps(c, wc)), (0, 0), "x = {x:e}");
+            }
+            assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
+        }
+    }
+}
+
 /// Quaternion → rotation matrix for the single operation (`Quaternion::to_mat3`). A separate
 /// block, like `trig`.
 pub(crate) mod mat3 {

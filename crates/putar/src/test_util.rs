@@ -17,3 +17,80 @@ pub(crate) fn xorshift(state: &mut u64) -> u64 {
 pub(crate) fn same_bits<T: Real, const N: usize>(a: [T; N], b: [T; N]) -> bool {
     (0..N).all(|k| a[k].to_bits_u64() == b[k].to_bits_u64() || (a[k].is_nan() && b[k].is_nan()))
 }
+
+/// A double-double hi + lo (|lo| ≤ ulp(hi)/2): about 106 bits, for the f64 references.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Dd(pub(crate) f64, pub(crate) f64);
+
+/// a + b = s + e exactly (Knuth).
+fn two_sum(a: f64, b: f64) -> Dd {
+    let s = a + b;
+    let v = s - a;
+    Dd(s, (a - (s - v)) + (b - v))
+}
+
+impl Dd {
+    pub(crate) fn add(self, o: Dd) -> Dd {
+        let s = two_sum(self.0, o.0);
+        let t = two_sum(self.1, o.1);
+        let s = two_sum(s.0, s.1 + t.0);
+        two_sum(s.0, s.1 + t.1)
+    }
+    pub(crate) fn sub(self, o: Dd) -> Dd {
+        self.add(o.neg())
+    }
+    pub(crate) fn mul(self, o: Dd) -> Dd {
+        // The product's low part by a fused multiply-add (exact).
+        let p = self.0 * o.0;
+        let e = self.0.mul_add(o.0, -p) + (self.0 * o.1 + self.1 * o.0);
+        two_sum(p, e)
+    }
+    pub(crate) fn div(self, d: f64) -> Dd {
+        let q = self.0 / d;
+        let r = self.add(Dd(-q * d, -(q.mul_add(d, -q * d))));
+        two_sum(q, (r.0 + r.1) / d)
+    }
+    pub(crate) fn neg(self) -> Dd {
+        Dd(-self.0, -self.1)
+    }
+}
+
+/// sin x and cos x as double-doubles, independently of the kernels: k from the library's
+/// rounding of x·2/π, x − k·π/2 with π/2 as four doubles (to 3e-66, other constants than the
+/// kernels') and exact products, then the Taylor series to 2^-110 (|x| up to about 1e15).
+pub(crate) fn sin_cos_dd(x: f64) -> (Dd, Dd) {
+    const HALF_PI: [f64; 4] = [
+        1.570_796_326_794_896_6,
+        6.123_233_995_736_766e-17,
+        -1.497_384_904_859_169_8e-33,
+        5.562_271_104_316_826e-50,
+    ];
+    let k = (x * core::f64::consts::FRAC_2_PI).round();
+    let mut r = Dd(x, 0.0);
+    for p in HALF_PI {
+        let q = k * p;
+        r = r.add(Dd(-q, -(k.mul_add(p, -q))));
+    }
+    let z = r.mul(r);
+    let (mut s, mut c) = (r, Dd(1.0, 0.0));
+    let (mut ts, mut tc) = (r, Dd(1.0, 0.0));
+    for n in 1..16 {
+        let n = n as f64;
+        ts = ts.mul(z).div(-(2.0 * n) * (2.0 * n + 1.0));
+        tc = tc.mul(z).div(-(2.0 * n - 1.0) * (2.0 * n));
+        s = s.add(ts);
+        c = c.add(tc);
+    }
+    match (k as i64).rem_euclid(4) {
+        0 => (s, c),
+        1 => (c, s.neg()),
+        2 => (s.neg(), c.neg()),
+        _ => (c.neg(), s),
+    }
+}
+
+/// |v − exact| in ulps of the exact value (the spacing of doubles in its binade).
+pub(crate) fn ulp_error(v: f64, exact: Dd) -> f64 {
+    let ulp = f64::from_bits((exact.0.abs().to_bits() >> 52) << 52) * f64::EPSILON;
+    (((v - exact.0) - exact.1) / ulp.max(5e-324)).abs()
+}
