@@ -94,3 +94,57 @@ pub(crate) fn ulp_error(v: f64, exact: Dd) -> f64 {
     let ulp = f64::from_bits((exact.0.abs().to_bits() >> 52) << 52) * f64::EPSILON;
     (((v - exact.0) - exact.1) / ulp.max(5e-324)).abs()
 }
+
+/// The Hamilton product of two double-double quaternions `[x, y, z, w]`.
+pub(crate) fn dd_quat_mul(a: [Dd; 4], b: [Dd; 4]) -> [Dd; 4] {
+    let [ax, ay, az, aw] = a;
+    let [bx, by, bz, bw] = b;
+    [
+        aw.mul(bx).add(ax.mul(bw)).add(ay.mul(bz)).sub(az.mul(by)),
+        aw.mul(by).sub(ax.mul(bz)).add(ay.mul(bw)).add(az.mul(bx)),
+        aw.mul(bz).add(ax.mul(by)).sub(ay.mul(bx)).add(az.mul(bw)),
+        aw.mul(bw).sub(ax.mul(bx)).sub(ay.mul(by)).sub(az.mul(bz)),
+    ]
+}
+
+/// The rotation by `angle` about coordinate axis `i` (0, 1, 2) as a double-double quaternion
+/// (sin and cos of angle/2 from [`sin_cos_dd`]; angle/2 is exact).
+pub(crate) fn dd_axis_quat(i: usize, angle: f64) -> [Dd; 4] {
+    let (s, c) = sin_cos_dd(angle * 0.5);
+    let mut q = [Dd(0.0, 0.0), Dd(0.0, 0.0), Dd(0.0, 0.0), c];
+    q[i] = s;
+    q
+}
+
+/// Angles for the f64 constructor tests: uniform in ±π (half), ±2e5 (a quarter), and the
+/// adversarial ones in turn (0, −0, ±π, ±π/2, ±2π, near multiples of π, tiny, subnormal).
+pub(crate) fn test_angles(seed: u64, n: usize) -> std::vec::Vec<f64> {
+    use core::f64::consts::{FRAC_PI_2, PI};
+    let special = [
+        0.0,
+        -0.0,
+        PI,
+        -PI,
+        FRAC_PI_2,
+        -FRAC_PI_2,
+        2.0 * PI,
+        -2.0 * PI,
+        29.0 * PI, // (29·π/2)·2: its half is the f64 nearest a multiple of π/2 below 1e6
+        91.106_186_954_104_00,
+        1e-10,
+        -3e-200,
+        5e-324,
+        1e5,
+    ];
+    let mut st = seed;
+    (0..n)
+        .map(|i| {
+            let u = (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            match i % 4 {
+                0 | 1 => u * core::f64::consts::PI,
+                2 => u * 2e5,
+                _ => special[(i / 4) % special.len()] * if i % 8 == 3 { 1.0 } else { 1.0 + 1e-15 },
+            }
+        })
+        .collect()
+}
