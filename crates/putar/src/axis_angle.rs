@@ -40,7 +40,7 @@ pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
 fn half_sin_cos<T: Real>(angle: T) -> (T, T) {
     match half_sin_cos_f32(angle) {
         Some((s, c)) => (T::from_f64(s), T::from_f64(c)),
-        None => (angle * T::HALF).sin_cos_fast(),
+        None => (angle * T::HALF).sin_cos(),
     }
 }
 
@@ -72,8 +72,7 @@ impl<T: Real> Quaternion<T> {
             let q = crate::simd::trig::axis_angle_f32(a, angle.to_f32());
             return Self::from_array(q.map(|v| T::from_f64(v as f64)));
         }
-        // f64 (and f32 beyond the f32 kernel's range): `Real::sin_cos_fast`.
-        let (s, c) = (angle * T::HALF).sin_cos_fast();
+        let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_scalar_vector(c, axis * s)
     }
 
@@ -215,7 +214,7 @@ impl<T: Real> Quaternion<T> {
             let c = T::ONE - t2 / T::from_f64(8.0) + t2 * t2 / T::from_f64(384.0);
             return Self::from_scalar_vector(c, v * k);
         }
-        let (s, c) = (theta * T::HALF).sin_cos_fast();
+        let (s, c) = (theta * T::HALF).sin_cos();
         Self::from_scalar_vector(c, v * (s / theta))
     }
 
@@ -235,83 +234,5 @@ impl<T: Real> Quaternion<T> {
         }
         // atan2 is accurate for tiny n, so θ/n = 2 atan2(n, w)/n is too.
         v * (T::TWO * n.atan2(q.w) / n)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::test_util::{sin_cos_dd, test_angles, ulp_error, xorshift, Dd};
-    use crate::{DQuat, DVec3, Real};
-
-    /// The f64 axis constructors now take their sines and cosines from `simd::trig64`:
-    /// `from_rotation_x/y/z` are the kernel itself (within 0.7 ulp of exact, the bound
-    /// measured in `simd`); `from_axis_angle` components within 1.5 ulp of exact (measured
-    /// 1.416; with the library's sines 1.414: the axis product's rounding dominates) and
-    /// within 2 ulp of the library-sine results (an ulp of the sine moves a product by up to
-    /// two); `from_rotation_vector` and `exp` within 3·2^-52 relative of theirs (measured 2.3
-    /// and 2.5: one or two more roundings after the sine), over 200,000 typical, huge and
-    /// adversarial angles.
-    #[test]
-    fn f64_axis_constructors_against_library_sines_and_exact() {
-        let mut st = 0x3c6e_f372_fe94_f82bu64;
-        let (mut aa_new, mut aa_old, mut aa_diff, mut rv_diff, mut exp_diff) =
-            (0.0f64, 0.0f64, 0, 0.0f64, 0.0f64);
-        // |a − b| / |b| in units of 2^-52.
-        let rel = |a: f64, b: f64| if a == b { 0.0 } else { (a - b).abs() / b.abs() / f64::EPSILON };
-        let ulps = |a: f64, b: f64| {
-            if a == b {
-                0
-            } else {
-                (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
-            }
-        };
-        for angle in test_angles(0x243f_6a88_85a3_08d3, 200_000) {
-            let (es, ec) = sin_cos_dd(angle * 0.5);
-            for (q, i) in [
-                (DQuat::from_rotation_x(angle), 0),
-                (DQuat::from_rotation_y(angle), 1),
-                (DQuat::from_rotation_z(angle), 2),
-            ] {
-                let a = q.to_array();
-                assert!(ulp_error(a[i], es) <= 0.7 && ulp_error(a[3], ec) <= 0.7, "{angle:e}: {q:?}");
-                assert!(a[(i + 1) % 3] == 0.0 && a[(i + 2) % 3] == 0.0);
-            }
-            let mut u = || (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
-            let axis = DVec3::new(u(), u(), u()).normalize();
-            let q = DQuat::from_axis_angle(axis, angle).to_array();
-            let (ls, lc) = Real::sin_cos(angle * 0.5);
-            let old = [axis.x * ls, axis.y * ls, axis.z * ls, lc];
-            for (k, ak) in [axis.x, axis.y, axis.z, 1.0].into_iter().enumerate() {
-                let exact = if k == 3 { ec } else { Dd(ak, 0.0).mul(es) };
-                aa_new = aa_new.max(ulp_error(q[k], exact));
-                aa_old = aa_old.max(ulp_error(old[k], exact));
-                assert!(ulp_error(q[k], exact) <= 1.5, "{axis:?} {angle:e}: {q:?}");
-                assert!(ulps(q[k], old[k]) <= 2, "{axis:?} {angle:e}: {q:?}, library sines {old:?}");
-                aa_diff = aa_diff.max(ulps(q[k], old[k]));
-            }
-            let v = axis * angle;
-            let (r, theta) = (DQuat::from_rotation_vector(v).to_array(), v.length());
-            if theta >= f64::SERIES_THRESHOLD {
-                let (s, c) = Real::sin_cos(theta * 0.5);
-                let old = [v.x * (s / theta), v.y * (s / theta), v.z * (s / theta), c];
-                for k in 0..4 {
-                    assert!(rel(r[k], old[k]) <= 3.0, "{v:?}: {r:?}, library sines {old:?}");
-                    rv_diff = rv_diff.max(rel(r[k], old[k]));
-                }
-            }
-            let p = DQuat::from_xyzw(v.x, v.y, v.z, 0.25);
-            let (e, (s, c)) = (p.exp().to_array(), Real::sin_cos(theta));
-            let m = 0.25f64.exp();
-            let old = [v.x * (m * (s / theta)), v.y * (m * (s / theta)), v.z * (m * (s / theta)), m * c];
-            if theta > 1e-3 {
-                for k in 0..4 {
-                    assert!(rel(e[k], old[k]) <= 3.0, "{v:?}: exp {e:?}, library sines {old:?}");
-                    exp_diff = exp_diff.max(rel(e[k], old[k]));
-                }
-            }
-        }
-        std::println!(
-            "from_axis_angle max error: {aa_new} ulp, library sines {aa_old} ulp; differences from the library-sine results: from_axis_angle {aa_diff}, from_rotation_vector {rv_diff}, exp {exp_diff} ulp"
-        );
     }
 }

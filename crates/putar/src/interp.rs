@@ -336,7 +336,7 @@ impl<T: Real> Quaternion<T> {
             return self;
         }
         let half = n.atan2(d.w);
-        let (s, c) = (half * t).sin_cos_fast();
+        let (s, c) = (half * t).sin_cos();
         (self * Quaternion::from_scalar_vector(c, v * (s / n))).normalize()
     }
 

@@ -350,7 +350,7 @@ impl<T: Real> Quaternion<T> {
     pub fn exp(self) -> Self {
         let v = self.xyz();
         let theta = v.length();
-        let (s, c) = theta.sin_cos_fast();
+        let (s, c) = theta.sin_cos();
         let e = self.w.exp();
         Self::from_scalar_vector(e * c, v * (e * sinc(theta, s)))
     }
@@ -398,7 +398,7 @@ impl<T: Real> Quaternion<T> {
             return Self::from_xyzw(s, T::ZERO, T::ZERO, c) * n.powf(t);
         }
         let theta = vn.atan2(self.w);
-        let (s, c) = (t * theta).sin_cos_fast();
+        let (s, c) = (t * theta).sin_cos();
         let scale = n.powf(t);
         Self::from_scalar_vector(c * scale, v * (s * scale / vn))
     }

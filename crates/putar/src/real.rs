@@ -138,15 +138,6 @@ pub trait Real:
     fn hamilton_product(a: [Self; 4], b: [Self; 4]) -> [Self; 4] {
         crate::quat::hamilton_product_scalar(a, b)
     }
-    /// Sine and cosine for the hot paths (the rotation constructors): `f64` evaluates its own
-    /// kernel (`simd::trig64`: within 1 ulp of the exact values, no library call) for
-    /// |self| ≤ 1e6 and calls [`Real::sin_cos`] beyond, for NaN and ±∞; `f32` is
-    /// [`Real::sin_cos`] (its constructors evaluate in f64 instead).
-    #[doc(hidden)]
-    #[inline(always)]
-    fn sin_cos_fast(self) -> (Self, Self) {
-        self.sin_cos()
-    }
     /// Four-quadrant arc tangent for the hot paths (axis–angle, Euler angles): `f32` evaluates
     /// its own polynomial in `f64` (error ≤ 0.5 ulp + 1e-10 relative, no library call); `f64`
     /// is [`Real::atan2`]. Arguments finite or NaN (NaN propagates); ±0 signs as IEEE atan2.
@@ -345,10 +336,6 @@ macro_rules! impl_real {
                 <$t as crate::simd::SingleOps>::hamilton_product(a, b)
             }
             #[inline(always)]
-            fn sin_cos_fast(self) -> (Self, Self) {
-                sin_cos_fast_impl!($t, self)
-            }
-            #[inline(always)]
             fn atan2_fast(self, x: Self) -> Self {
                 atan2_fast_impl!($t, self, x)
             }
@@ -389,15 +376,6 @@ macro_rules! impl_real {
                 <$t as crate::simd::SingleOps>::rotate(q, v)
             }
         }
-    };
-}
-
-macro_rules! sin_cos_fast_impl {
-    (f32, $x:expr) => {
-        Real::sin_cos($x)
-    };
-    (f64, $x:expr) => {
-        crate::simd::trig64::sin_cos($x)
     };
 }
 

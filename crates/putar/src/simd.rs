@@ -1587,19 +1587,22 @@ pub(crate) mod trig {
     }
 }
 
-/// Full-precision f64 sine and cosine for the f64 single-rotation constructors
-/// (`from_euler`, `from_axis_angle`, `from_rotation_x/y/z`, rotation vectors, `exp`, `powf`):
-/// within 1 ulp of the correctly rounded result for |x| ≤ [`LIMIT`](trig64::LIMIT), without
-/// a library call. x = k·π/2 + r, |r| ≤ π/4, with π/2 in four parts (three of at most 33
-/// significant bits, so k times each is exact for |k| < 2^20, and a 53-bit tail): r comes out
-/// as a double-double (r, e), good to about 2^-135 absolute, enough for the arguments nearest a
-/// multiple of π/2. Then sin and cos of r + e by the classic degree-13 and degree-14 minimax
-/// kernels (published fdlibm coefficients, polynomial error below 2^-57), and the quadrant
-/// (k mod 4) by a lane swap and two sign flips, selected with masks, no branches. Two
-/// arguments per SSE2 register on x86-64, or one argument with its sine and cosine in the two
-/// lanes; the scalar reference does the same operations in the same order, so every form
-/// gives the same bits. A separate block from `trig` (the f32 kernels' reduction by π and
-/// 7e-14 polynomials stay as they are).
+/// Full-precision f64 sine and cosine for the f64 `from_euler` (its three half angles: two
+/// lanes and one): within 0.69 ulp of the correctly rounded result for
+/// |x| ≤ [`LIMIT`](trig64::LIMIT), without a library call. x = k·π/2 + r, |r| ≤ π/4, with π/2
+/// in four parts (three of at most 33 significant bits, so k times each is exact for
+/// |k| < 2^20, and a 53-bit tail): r comes with a correction lo, together good to about 2^-135
+/// absolute, enough for the arguments nearest a multiple of π/2. Then sin and cos of r − lo by
+/// the classic degree-13 and degree-14 minimax kernels (published fdlibm coefficients,
+/// polynomial error below 2^-57), with the leading term and the rounding of r² compensated,
+/// and the quadrant (k mod 4) by a lane swap and two sign flips, selected with masks, no
+/// branches. Two arguments per SSE2 register on x86-64, or one argument with its sine and
+/// cosine in the two lanes; the scalar reference does the same operations in the same order,
+/// so every form gives the same bits. A separate block from `trig` (the f32 kernels' reduction
+/// by π and 7e-14 polynomials stay as they are). The single-angle constructors
+/// (`from_axis_angle`, `from_rotation_x/y/z`, …) keep the library's `sin_cos`: one argument
+/// per call measured no faster than glibc's (criterion 0.99–1.23× of it) and glibc's is the
+/// more accurate (0.52 ulp).
 pub(crate) mod trig64 {
     /// Beyond this |x| (and for NaN or ±∞) callers use the library's sine and cosine: below
     /// it |k| < 2^20, where the reduction's products are exact.
