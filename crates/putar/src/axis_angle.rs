@@ -20,6 +20,29 @@ fn half_angle<T: Real>(n: T, w: T) -> T {
     w.select_lt(n, T::FRAC_PI_2 - a, a)
 }
 
+/// The rare inputs of [`Quaternion::to_axis_angle`] (|v|² outside the safe range: tiny, huge,
+/// zero or non-finite quaternions): axis and angle do not depend on the norm, so the largest
+/// component is scaled to 1 and all digits are kept. Components in, axis and angle out as one
+/// array: a quaternion argument travels through memory, and a `(Vector3, T)` result was
+/// written straight into the caller's, so the hot path stored its result there field by field
+/// and the caller's wider copy of it missed store forwarding on every call.
+#[cold]
+#[inline(never)]
+fn to_axis_angle_rescaled<T: Real>(x: T, y: T, z: T, w: T) -> [T; 4] {
+    // The angle of −q is that of q: take the w ≥ 0 representative.
+    let q = Quaternion::from_xyzw(x, y, z, w) * w.select_lt(T::ZERO, T::NEG_ONE, T::ONE);
+    let m = q.max_abs();
+    let q = if m > T::ZERO && m.is_finite() { q / m } else { q };
+    let v = q.xyz();
+    let n = v.length_scaled();
+    if n == T::ZERO {
+        return [T::ONE, T::ZERO, T::ZERO, T::ZERO];
+    }
+    let angle = T::TWO * n.atan2(q.w);
+    let a = v / n;
+    [a.x, a.y, a.z, angle]
+}
+
 /// sin and cos of angle/2 in f64 for `f32` (`None` for `f64`, and for |angle/2| beyond the
 /// polynomial's range, NaN or ±∞: then the library's `sin_cos`), from `simd::trig`: no
 /// library call, and rounded to f32 within 1 ulp of the library's (equal but for rare ties)
@@ -194,23 +217,8 @@ impl<T: Real> Quaternion<T> {
             let s = self.w.select_lt(T::ZERO, -inv, inv);
             return (v * s, T::TWO * half_angle(n, self.w.abs()));
         }
-        // The sign of w is a coin flip for random input: flip by multiplying, not branching.
-        Self::to_axis_angle_rescaled(self * self.w.select_lt(T::ZERO, T::NEG_ONE, T::ONE))
-    }
-
-    /// Axis and angle do not depend on the norm: scale the largest component to 1 so that
-    /// subnormal or huge quaternions keep all their digits (rare path).
-    #[cold]
-    fn to_axis_angle_rescaled(q: Self) -> (Vector3<T>, T) {
-        let m = q.max_abs();
-        let q = if m > T::ZERO && m.is_finite() { q / m } else { q };
-        let v = q.xyz();
-        let n = v.length_scaled();
-        if n == T::ZERO {
-            return (Vector3::X, T::ZERO);
-        }
-        let angle = T::TWO * n.atan2(q.w);
-        (v / n, angle)
+        let [x, y, z, angle] = to_axis_angle_rescaled(self.x, self.y, self.z, self.w);
+        (Vector3::new(x, y, z), angle)
     }
 
     /// Rotation from a rotation vector (axis × angle, radians; scipy's `rotvec`, the exponential
@@ -303,6 +311,67 @@ mod tests {
             worst = worst.max(Quat::from_axis_angle(axis, angle).cast::<f64>().angle_between(reference));
         }
         assert!(worst <= 1.1e-7, "{worst:e}");
+    }
+
+    /// The rescaling path (|v|² outside the safe range: huge, tiny, subnormal, zero and
+    /// non-finite quaternions), which takes the components as arguments and returns one array:
+    /// q and −q give the same bits for w ≠ 0 (the w ≥ 0 representative is taken inside), the result is
+    /// the definition (that representative divided by its largest component, axis v/|v|, angle
+    /// 2·atan2(|v|, w)) component for component, the same rotation at unit norm agrees to
+    /// rounding (not for subnormals, which have lost digits), and a zero vector part or a NaN
+    /// gives the documented (+X, 0) or a NaN angle.
+    fn rescaled_to_axis_angle<T: crate::Real>(scales: [f64; 3]) {
+        use crate::{Quaternion, Vector3};
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut c = || (xorshift(&mut state) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+        let eps = T::EPSILON.to_f64();
+        let definition = |q: Quaternion<T>| {
+            let f = if q.w < T::ZERO { -q } else { q };
+            let g = f / f.max_abs();
+            let n = g.xyz().length_scaled();
+            (g.xyz() / n, T::TWO * n.atan2(g.w))
+        };
+        let bits = |(a, t): (Vector3<T>, T)| {
+            [a.x.to_f64(), a.y.to_f64(), a.z.to_f64(), t.to_f64()].map(f64::to_bits)
+        };
+        for i in 0..30_000 {
+            let scale = scales[i % 3];
+            let unit = Quaternion::<f64>::from_xyzw(c(), c(), c(), c()).normalize();
+            let q = (unit * scale).cast::<T>();
+            let n2 = q.xyz().length_squared();
+            assert!(!(n2 > T::TINY_SQUARED && n2 < T::HUGE_SQUARED), "{q:?} is not a rescaling case");
+            let got = q.to_axis_angle();
+            if q.w != T::ZERO {
+                // (At w = ±0, a half turn, both signs of the axis are right: no flip.)
+                assert_eq!(bits(got), bits((-q).to_axis_angle()), "±{q:?}");
+            }
+            assert_eq!(bits(got), bits(definition(q)), "{q:?}");
+            if i % 3 != 2 {
+                let (axis, angle) = unit.to_axis_angle();
+                assert!((got.1.to_f64() - angle).abs() <= 8.0 * eps, "{q:?}: {} vs {angle}", got.1);
+                assert!(got.0.cast::<f64>().abs_diff_eq(axis, 8.0 * eps / (angle * 0.5).sin()), "{q:?}");
+            }
+        }
+        let big = T::from_f64(scales[1]);
+        assert_eq!(
+            Quaternion::from_xyzw(T::ZERO, T::ZERO, T::ZERO, -big).to_axis_angle(),
+            (Vector3::X, T::ZERO)
+        );
+        assert_eq!(
+            Quaternion::<T>::from_xyzw(T::ZERO, T::ZERO, T::ZERO, T::ZERO).to_axis_angle(),
+            (Vector3::X, T::ZERO)
+        );
+        assert!(Quaternion::from_xyzw(T::NAN, big, T::ZERO, T::ONE).to_axis_angle().1.is_nan());
+    }
+
+    #[test]
+    fn to_axis_angle_rescaled_f32() {
+        rescaled_to_axis_angle::<f32>([2f64.powi(-70), 2f64.powi(70), 2f64.powi(-140)]);
+    }
+
+    #[test]
+    fn to_axis_angle_rescaled_f64() {
+        rescaled_to_axis_angle::<f64>([2f64.powi(-600), 2f64.powi(600), 2f64.powi(-1060)]);
     }
 
     /// The f32 fast path (axis scaled by ±1/n, first-quadrant half angle of |w|) gives the
