@@ -206,12 +206,34 @@ fn from_unit_core_ref<T: Real>(a: [T; 3], b: [T; 3], l: T) -> Option<[T; 4]> {
 /// |a + b|² = 2(1 + a·b) at the careful threshold a·b = [`FROM_TO_CAREFUL_COS`].
 pub(crate) const FROM_UNIT_CAREFUL_HH: f64 = 2.0 * (1.0 + FROM_TO_CAREFUL_COS);
 
-/// The careful from-to behind a C-ABI door: the six components travel in xmm registers, so
-/// the inlined fast path never has to spill its inputs to the stack for this (rare) call.
+/// The careful from-to, out of line. The six components travel in xmm registers (a vector
+/// argument would make the inlined fast path keep a stack copy of its input). An f32
+/// quaternion comes back in xmm0 and xmm1 (C ABI); an f64 one, returned by value, would
+/// come back through memory the caller provides, the result's own place, so the fast path
+/// stored its result there too and copied it out (two extra stores and loads per call):
+/// f64 writes into a local of the caller's cold arm instead ([`from_to_careful_into`]).
+#[inline(always)]
+fn from_to_cold<T: Real>(from: Vector3<T>, to: Vector3<T>) -> Quaternion<T> {
+    if core::mem::size_of::<T>() == 4 {
+        return from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z);
+    }
+    let mut q = [T::ZERO; 4];
+    from_to_careful_into(&mut q, from.x, from.y, from.z, to.x, to.y, to.z);
+    Quaternion::from_array(q)
+}
+
+/// The careful from-to returning in registers (for f32, see [`from_to_cold`]).
 #[cold]
 #[inline(never)]
 extern "C" fn from_to_careful_c<T: Real>(ax: T, ay: T, az: T, bx: T, by: T, bz: T) -> Quaternion<T> {
     Quaternion::from_to_careful(Vector3::new(ax, ay, az), Vector3::new(bx, by, bz))
+}
+
+/// The careful from-to writing into `out` (for f64, see [`from_to_cold`]).
+#[cold]
+#[inline(never)]
+fn from_to_careful_into<T: Real>(out: &mut [T; 4], ax: T, ay: T, az: T, bx: T, by: T, bz: T) {
+    *out = Quaternion::from_to_careful(Vector3::new(ax, ay, az), Vector3::new(bx, by, bz)).to_array();
 }
 
 impl<T: Real> Quaternion<T> {
@@ -303,7 +325,7 @@ impl<T: Real> Quaternion<T> {
     pub fn from_to_rotation(from: Vector3<T>, to: Vector3<T>) -> Self {
         match T::from_to_fast(from.to_array(), to.to_array()) {
             Some(q) => Self::from_array(q),
-            None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
+            None => from_to_cold(from, to),
         }
     }
 
@@ -337,7 +359,7 @@ impl<T: Real> Quaternion<T> {
         );
         match T::from_unit_fast(from.to_array(), to.to_array()) {
             Some(q) => Self::from_array(q),
-            None => from_to_careful_c(from.x, from.y, from.z, to.x, to.y, to.z),
+            None => from_to_cold(from, to),
         }
     }
 
