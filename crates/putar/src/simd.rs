@@ -57,8 +57,7 @@ fn from_to_fast_f32(a: [f32; 3], b: [f32; 3]) -> Option<[f32; 4]> {
         let sum = _mm_add_sd(aa, bb);
         let diff = _mm_andnot_pd(_mm_set_sd(-0.0), _mm_sub_sd(aa, bb));
         if _mm_cvtsd_f64(diff) <= _mm_cvtsd_f64(sum) * crate::construct::FROM_TO_EQUAL_LEN_F32 {
-            let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
-            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
+            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), sum)?;
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
             return Some(out);
@@ -113,8 +112,7 @@ fn from_to_fast_f64(a: [f64; 3], b: [f64; 3]) -> Option<[f64; 4]> {
             if bits.wrapping_sub(lo2) >= hi2 - lo2 {
                 return None;
             }
-            let half = _mm_mul_sd(_mm_set_sd(0.5), sum);
-            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), half)?;
+            let [lo, hi] = from_unit_core_f64(a01, a2, _mm_add_pd(a01, b01), _mm_add_sd(a2, b2), sum)?;
             _mm_storeu_pd(out.as_mut_ptr(), lo);
             _mm_storeu_pd(out.as_mut_ptr().add(2), hi);
             return Some(out);
@@ -193,10 +191,15 @@ fn dot3_sd(
     }
 }
 
-/// The bisector form shared by the f64 unit-vector kernel and the equal-length branch of the
-/// f64 from-to kernel (`construct::from_unit_core_ref`): with h = a + b, q = (a×h, |h|²/2) /
-/// √(l·|h|²) for l = |a|² ≈ |b|² (1 for unit input); `None` when |h|² < 2(1 + cos)·l at the
-/// careful cosine, or NaN. Returns (x, y) and (z, w).
+/// The bisector form of the equal-length branch of the f32 and f64 from-to kernels
+/// (`construct::from_unit_core_ref` with l = sum/2, sum = |a|² + |b|²): with h = a + b,
+/// q = (a×h, |h|²/2) / √(l·|h|²); `None` when |h|² < 2(1 + cos)·l at the careful cosine, or
+/// NaN. Returns (x, y) and (z, w). The halving is moved, not changed: l·|h|² is computed as
+/// sum·(|h|²/2), and (2(1 + cos))·l as (1 + cos)·sum, the same exact products (halving a
+/// normal number, or 0 or ∞, is exact: sum is never subnormal here, f32 squares in f64 or
+/// range-checked f64; |h|² below the careful bound gives `None` before it is used), so the
+/// same roundings and the same bits. |h|²/2 is the scalar part anyway, so the halving of sum
+/// leaves the dependency chain into the square root (one multiply fewer on it, and in all).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn from_unit_core_f64(
@@ -204,7 +207,7 @@ fn from_unit_core_f64(
     a2: core::arch::x86_64::__m128d,
     h01: core::arch::x86_64::__m128d,
     h2: core::arch::x86_64::__m128d,
-    l: core::arch::x86_64::__m128d,
+    sum: core::arch::x86_64::__m128d,
 ) -> Option<[core::arch::x86_64::__m128d; 2]> {
     // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
     unsafe {
@@ -212,16 +215,18 @@ fn from_unit_core_f64(
         // |h|² as (h0² + h2²) + h1².
         let t = _mm_mul_pd(h01, h01);
         let hh = _mm_add_sd(_mm_add_sd(t, _mm_mul_sd(h2, h2)), _mm_unpackhi_pd(t, t));
-        if !(_mm_cvtsd_f64(hh) >= crate::construct::FROM_UNIT_CAREFUL_HH * _mm_cvtsd_f64(l)) {
+        const HALF_CAREFUL_HH: f64 = 0.5 * crate::construct::FROM_UNIT_CAREFUL_HH;
+        if !(_mm_cvtsd_f64(hh) >= HALF_CAREFUL_HH * _mm_cvtsd_f64(sum)) {
             return None;
         }
         let (cxy, cz) = cross_pd(a01, a2, h01, h2);
-        let lhh = _mm_mul_sd(l, hh);
+        let half_hh = _mm_mul_sd(_mm_set_sd(0.5), hh);
+        let lhh = _mm_mul_sd(sum, half_hh);
         let n = _mm_sqrt_sd(lhh, lhh);
         let inv = _mm_div_sd(_mm_set_sd(1.0), n);
         let inv = _mm_unpacklo_pd(inv, inv);
         let lo = _mm_mul_pd(cxy, inv);
-        let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, _mm_mul_sd(_mm_set_sd(0.5), hh)), inv);
+        let hi = _mm_mul_pd(_mm_unpacklo_pd(cz, half_hh), inv);
         Some([lo, hi])
     }
 }
@@ -384,6 +389,18 @@ mod from_unit_tests {
 mod from_to_tests {
     use crate::test_util::{same_bits, xorshift};
 
+    /// `a` turned in the plane of `a` and `w` to the cosine −0.99 + k·step (k from −32 to 32,
+    /// from `r`), keeping its length: pairs on both sides of the careful threshold.
+    fn at_careful_angle(a: [f64; 3], w: [f64; 3], step: f64, r: u64) -> [f64; 3] {
+        let dot = |x: [f64; 3], y: [f64; 3]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+        let t = dot(w, a) / dot(a, a);
+        let p = [w[0] - t * a[0], w[1] - t * a[1], w[2] - t * a[2]];
+        let k = (dot(a, a) / dot(p, p)).sqrt();
+        let c = crate::construct::FROM_TO_CAREFUL_COS + ((r % 65) as f64 - 32.0) * step;
+        let s = (1.0 - c * c).sqrt() * k;
+        [a[0] * c + p[0] * s, a[1] * c + p[1] * s, a[2] * c + p[2] * s]
+    }
+
     /// Random directions and lengths 2^-60 … 2^60 (so the squares span f32's range), exact
     /// and near (anti)parallel pairs, zeros, infinities and NaN: same bits (or both NaN), and
     /// the same `None` for the careful path.
@@ -393,6 +410,7 @@ mod from_to_tests {
         let mut next = || xorshift(&mut state);
         let specials = [0.0f32, -0.0, 1.0, -1.0, 1e-40, 3e38, f32::INFINITY, f32::NAN];
         let (mut fast, mut careful, mut equal) = (0, 0, 0);
+        let mut threshold = [0u32; 2]; // [None, Some] of the careful-angle pairs
         for i in 0..300_000 {
             let mut v = || {
                 let r = next();
@@ -417,7 +435,13 @@ mod from_to_tests {
                 4 => b = a.map(|x| -x),
                 5 => (a, b) = (norm(a), norm(b)),
                 6 => b = [a[1], -a[2], a[0] * (1.0 + (next() % 64) as f32 * 2f32.powi(-22))],
-                _ => {}
+                // Equal lengths at the careful angle: a turned by acos(−0.99 + k·2^-20) in a
+                // random plane (computed in f64), so the bisector's `None` is crossed both ways.
+                _ => {
+                    let a64 = a.map(f64::from);
+                    b = at_careful_angle(a64, [v(), v(), v()].map(f64::from), 2f64.powi(-20), next())
+                        .map(|x| x as f32);
+                }
             }
             let got = super::from_to_fast_f32(a, b);
             let want = crate::construct::from_to_fast_f32_ref(a, b);
@@ -433,7 +457,11 @@ mod from_to_tests {
                 (None, None) => careful += 1,
                 _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
             }
+            if i % 8 == 7 {
+                threshold[got.is_some() as usize] += 1;
+            }
         }
+        assert!(threshold[0] > 5_000 && threshold[1] > 5_000, "at the careful angle: {threshold:?}");
         assert!(
             fast > 100_000 && careful > 40_000 && equal > 40_000 && fast - equal > 40_000,
             "fast {fast} (equal lengths {equal}), careful {careful}"
@@ -448,6 +476,7 @@ mod from_to_tests {
         let mut next = || xorshift(&mut state);
         let specials = [0.0f64, -0.0, 1.0, -1.0, 1e-310, 1e300, f64::INFINITY, f64::NAN];
         let (mut fast, mut careful, mut obtuse, mut equal) = (0, 0, 0, 0);
+        let mut threshold = [0u32; 2]; // [None, Some] of the careful-angle pairs
         for i in 0..300_000 {
             let mut v = || {
                 let r = next();
@@ -471,7 +500,8 @@ mod from_to_tests {
                 4 => b = a.map(|x| -x),
                 5 => (a, b) = (norm(a), norm(b)),
                 6 => b = [a[1], -a[2], a[0] * (1.0 + (next() % 64) as f64 * 2f64.powi(-32))],
-                _ => {}
+                // Equal lengths at the careful angle (as in the f32 test).
+                _ => b = at_careful_angle(a, [v(), v(), v()], 2f64.powi(-45), next()),
             }
             let got = super::from_to_fast_f64(a, b);
             let want = crate::construct::from_to_fast_ref(a, b);
@@ -488,7 +518,11 @@ mod from_to_tests {
                 (None, None) => careful += 1,
                 _ => panic!("{a:?} → {b:?}: SSE2 {got:?}, reference {want:?}"),
             }
+            if i % 8 == 7 {
+                threshold[got.is_some() as usize] += 1;
+            }
         }
+        assert!(threshold[0] > 5_000 && threshold[1] > 5_000, "at the careful angle: {threshold:?}");
         assert!(
             fast > 50_000 && careful > 40_000 && obtuse > 20_000 && equal > 30_000 && fast - equal > 30_000,
             "fast {fast} (equal lengths {equal}), careful {careful}, obtuse {obtuse}"
