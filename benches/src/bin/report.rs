@@ -196,9 +196,7 @@ fn main() {
                                 "single {prec} `{op}`: putar {} vs {peer} {} (ratio {r:.2}){}",
                                 fmt_ns(pt),
                                 fmt_ns(s.per_element()),
-                                different_contract(op, peer)
-                                    .map(|why| format!(": {why}"))
-                                    .unwrap_or_default()
+                                row_note(op, peer).map(|why| format!(": {why}")).unwrap_or_default()
                             ));
                         } else {
                             let _ = write!(row, " {} | {r:.2} |", fmt_ns(s.per_element()));
@@ -454,9 +452,10 @@ fn main() {
     println!("wrote {} ({} groups)", out_path.display(), res.len());
 }
 
-/// Rows where the peer computes something weaker than putar does, so the time is not a
-/// like-for-like comparison (the accuracy figures are in docs/accuracy.md).
-fn different_contract(op: &str, peer: &str) -> Option<&'static str> {
+/// Rows where the peer computes something weaker than putar does, or where the benchmark
+/// favours the peer's method, so the time is not a like-for-like comparison (the accuracy
+/// figures are in docs/accuracy.md).
+fn row_note(op: &str, peer: &str) -> Option<&'static str> {
     match (op, peer) {
         ("from_to", "glam" | "ultraviolet") => Some(
             "putar's `from_to_rotation` takes vectors of any length (it normalises: two square roots and a \
@@ -466,6 +465,10 @@ fn different_contract(op: &str, peer: &str) -> Option<&'static str> {
         ("nlerp", "nalgebra") => {
             Some("nalgebra's nlerp does not turn to the shorter arc when the dot product is negative; putar's does")
         }
+        ("nlerp", "cgmath") => Some(
+            "cgmath turns to the shorter arc with a branch on the sign of the dot product; the benchmark cycles \
+             the same 4,096 inputs, whose branch pattern a predictor can learn. putar's turn is branch-free",
+        ),
         _ => None,
     }
 }
