@@ -147,6 +147,43 @@ macro_rules! whole_of_halves {
     }};
 }
 
+/// A 256-bit register type with its streaming store (`vmovntps` / `vmovntpd`).
+trait StreamWhole: Copy {
+    type Elem;
+    /// # Safety
+    /// 32 bytes at `p` writable and 32-byte aligned; AVX (module invariant).
+    unsafe fn stream_to(self, p: *mut Self::Elem);
+}
+impl StreamWhole for __m256 {
+    type Elem = f32;
+    #[inline(always)]
+    unsafe fn stream_to(self, p: *mut f32) {
+        // SAFETY: the caller's contract.
+        unsafe { _mm256_stream_ps(p, self) }
+    }
+}
+impl StreamWhole for __m256d {
+    type Elem = f64;
+    #[inline(always)]
+    unsafe fn stream_to(self, p: *mut f64) {
+        // SAFETY: the caller's contract.
+        unsafe { _mm256_stream_pd(p, self) }
+    }
+}
+
+/// Streams the registers to consecutive 32-byte blocks from `p`.
+///
+/// # Safety
+/// 32·N bytes at `p` writable and `p` 32-byte aligned; AVX (module invariant).
+#[inline(always)]
+unsafe fn stream_whole<R: StreamWhole, const N: usize>(p: *mut R::Elem, s: [R; N]) {
+    let step = 32 / core::mem::size_of::<R::Elem>();
+    for (k, x) in s.iter().enumerate() {
+        // SAFETY: block k lies inside the caller's 32·N bytes and stays 32-byte aligned.
+        unsafe { x.stream_to(p.add(step * k)) }
+    }
+}
+
 /// 4×4 transpose within each 128-bit half (its own inverse).
 #[inline(always)]
 fn transpose4(r0: __m256, r1: __m256, r2: __m256, r3: __m256) -> [__m256; 4] {
@@ -303,11 +340,7 @@ impl Lanes for F32x8 {
         // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
         // invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_stream_ps(p.add(8 * k), *x);
-            }
-        }
+        unsafe { stream_whole(p, s) }
     }
     #[inline(always)]
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
@@ -320,11 +353,7 @@ impl Lanes for F32x8 {
         let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [r0, r1, r2, r3], 4));
         // SAFETY: 32 f32 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_stream_ps(p.add(8 * k), *x);
-            }
-        }
+        unsafe { stream_whole(p, s) }
     }
     #[inline(always)]
     fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
@@ -338,11 +367,7 @@ impl Lanes for F32x8 {
         // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
         // invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_stream_ps(p.add(8 * k), *x);
-            }
-        }
+        unsafe { stream_whole(p, s) }
     }
     #[inline(always)]
     fn prefetch<E>(p: *const E) {
@@ -641,11 +666,7 @@ impl Lanes for F64x4 {
         // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
         // invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_stream_pd(p.add(4 * k), *x);
-            }
-        }
+        unsafe { stream_whole(p, s) }
     }
     #[inline(always)]
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
@@ -664,11 +685,7 @@ impl Lanes for F64x4 {
         let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 4));
         // SAFETY: 16 f64 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_stream_pd(p.add(4 * k), *x);
-            }
-        }
+        unsafe { stream_whole(p, s) }
     }
     #[inline(always)]
     fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
@@ -716,11 +733,7 @@ impl Lanes for F64x4 {
         // SAFETY: 36 f64 in bounds of the exclusive slice (asserted); every store goes to a
         // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
         // invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_stream_pd(p.add(4 * k), *x);
-            }
-        }
+        unsafe { stream_whole(p, s) }
     }
     #[inline(always)]
     fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
