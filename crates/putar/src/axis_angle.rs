@@ -3,8 +3,9 @@
 use crate::{Error, Quaternion, Real, Vector3};
 
 /// atan2(n, w) for n > 0 and w ≥ 0 (or NaN): the half angle of a quaternion with w ≥ 0.
-/// f32 uses its own first-quadrant atan2 (`simd::atan2_first_quadrant_f32`). f64 takes the library's atan of the smaller over the larger
-/// (π/2 − atan of w/n when w < n, selected without a branch: it is a coin flip), which is
+/// f32 uses its own first-quadrant atan2 (`simd::atan2_first_quadrant_f32`). f64 takes the
+/// library's atan of the smaller over the larger (π/2 − atan of w/n when w < n, selected
+/// without a branch: it is a coin flip), which is
 /// about twice as fast here as the library's full four-quadrant atan2; the angle measured
 /// within 1 ulp of 2·atan2 over 3M random, tiny and near-π rotations. NaN in w gives NaN
 /// (the ratio is then n/NaN).
@@ -43,34 +44,28 @@ fn to_axis_angle_rescaled<T: Real>(x: T, y: T, z: T, w: T) -> [T; 4] {
     [a.x, a.y, a.z, angle]
 }
 
-/// sin and cos of angle/2 in f64 for `f32` (`None` for `f64`, and for |angle/2| beyond the
-/// polynomial's range, NaN or ±∞: then the library's `sin_cos`), from `simd::trig`: no
-/// library call, and rounded to f32 within 1 ulp of the library's (equal but for rare ties)
-/// wherever the value is above 1e-6, within 5e-15 absolute below.
-#[inline(always)]
-pub(crate) fn half_sin_cos_f32<T: Real>(angle: T) -> Option<(f64, f64)> {
-    if core::mem::size_of::<T>() != 4 {
-        return None;
-    }
-    use crate::simd::trig::{sin_cos1, sin_cos1_small, LIMIT, SMALL};
-    let h = angle.to_f64() * 0.5; // exact
-    if h.abs() <= SMALL {
-        Some(sin_cos1_small(h))
-    } else if h.abs() <= LIMIT {
-        Some(sin_cos1(h))
-    } else {
-        None
-    }
-}
-
-/// (sin(angle/2), cos(angle/2)) for the axis rotations: [`half_sin_cos_f32`] rounded, or the
-/// library's.
+/// (sin(angle/2), cos(angle/2)) for the axis rotations. f32: in f64 from `simd::trig` (no
+/// library call; the scaled form gives 2·sin and 2·cos, halved exactly here, so the bits are
+/// the reference's), rounded to f32 within 1 ulp of the library's (equal but for rare ties)
+/// wherever the value is above 1e-6, within 5e-15 absolute below. f64, and f32 angles beyond
+/// the polynomial's range, NaN or ±∞: the library's `sin_cos`.
 #[inline(always)]
 fn half_sin_cos<T: Real>(angle: T) -> (T, T) {
-    match half_sin_cos_f32(angle) {
-        Some((s, c)) => (T::from_f64(s), T::from_f64(c)),
-        None => (angle * T::HALF).sin_cos(),
+    if core::mem::size_of::<T>() == 4 {
+        use crate::simd::trig::{half_sin_cos1_scaled, LIMIT, SMALL};
+        let a = angle.to_f64();
+        let scaled = if a.abs() <= 2.0 * SMALL {
+            Some(half_sin_cos1_scaled::<false, false>(a))
+        } else if a.abs() <= 2.0 * LIMIT {
+            Some(half_sin_cos1_scaled::<true, false>(a))
+        } else {
+            None
+        };
+        if let Some((s2, c2)) = scaled {
+            return (T::from_f64(0.5 * s2), T::from_f64(0.5 * c2));
+        }
     }
+    (angle * T::HALF).sin_cos()
 }
 
 impl<T: Real> Quaternion<T> {
@@ -299,6 +294,31 @@ mod tests {
             let got = Quat::from_axis_angle(axis, angle).to_array();
             assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{axis:?} {angle:e}");
         }
+    }
+
+    /// The f32 axis rotations are the reference sine and cosine of the half angle rounded
+    /// once, bit for bit, across the reduction-free range, beyond it and at its edges; angles
+    /// beyond the polynomial's range, NaN and ±∞ go to the library.
+    #[test]
+    fn f32_axis_rotations_match_reference_bitwise() {
+        for (_, angle) in cases(0x3c6e_f372_fe94_f82b, 200_000) {
+            let (s, c) = sin_cos_ref(angle as f64 * 0.5);
+            let want = [s as f32, c as f32].map(f32::to_bits);
+            let x = Quat::from_rotation_x(angle);
+            let y = Quat::from_rotation_y(angle);
+            let z = Quat::from_rotation_z(angle);
+            for (got, what) in [([x.x, x.w], "x"), ([y.y, y.w], "y"), ([z.z, z.w], "z")] {
+                assert_eq!(got.map(f32::to_bits), want, "from_rotation_{what}({angle:e})");
+            }
+        }
+        for angle in [3.0e5f32, -1.0e30, f32::INFINITY] {
+            let (s, c) = (angle * 0.5).sin_cos();
+            assert_eq!(
+                Quat::from_rotation_x(angle).to_array().map(f32::to_bits),
+                [s, 0.0, 0.0, c].map(f32::to_bits)
+            );
+        }
+        assert!(Quat::from_rotation_z(f32::NAN).w.is_nan());
     }
 
     /// Against the f64 rotation of the same f32 inputs: the error stays at the f32 rounding

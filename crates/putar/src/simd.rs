@@ -1599,83 +1599,6 @@ pub(crate) mod trig {
         }
     }
 
-    /// (sin x, cos x) of one argument, |x| ≤ [`LIMIT`]: the same bits as the reference.
-    #[inline(always)]
-    pub(crate) fn sin_cos1(x: f64) -> (f64, f64) {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: SSE2 is x86-64 baseline; the intrinsics only touch registers and the store
-        // writes the 16 bytes of `out` (unaligned).
-        unsafe {
-            use core::arch::x86_64::*;
-            let mut out = [0.0; 2];
-            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd_in::<true>(x));
-            (out[0], out[1])
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            sin_cos_ref(x)
-        }
-    }
-
-    /// [`sin_cos1`] for |x| ≤ [`SMALL`]: the same bits without the reduction.
-    #[inline(always)]
-    pub(crate) fn sin_cos1_small(x: f64) -> (f64, f64) {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: as in `sin_cos1`.
-        unsafe {
-            use core::arch::x86_64::*;
-            let mut out = [0.0; 2];
-            _mm_storeu_pd(out.as_mut_ptr(), sin_cos1_pd_in::<false>(x));
-            (out[0], out[1])
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            sin_cos_ref(x)
-        }
-    }
-
-    /// (sin x, cos x) in the two lanes of one register: the reduction in scalar (when
-    /// `REDUCE`; else |x| ≤ [`SMALL`] is the caller's promise and r = x), then both
-    /// polynomials as one Estrin evaluation on (sine, cosine) coefficient pairs, then one sign
-    /// for both. The reference's operations lane for lane.
-    #[cfg(target_arch = "x86_64")]
-    #[inline(always)]
-    fn sin_cos1_pd_in<const REDUCE: bool>(x: f64) -> core::arch::x86_64::__m128d {
-        // SAFETY: SSE2 is x86-64 baseline; these intrinsics only touch registers.
-        unsafe {
-            use core::arch::x86_64::*;
-            let x = _mm_set_sd(x);
-            let (r, t) = if REDUCE {
-                let magic = _mm_set_sd(MAGIC);
-                let t = _mm_add_sd(_mm_mul_sd(x, _mm_set_sd(FRAC_1_PI)), magic);
-                let k = _mm_sub_sd(t, magic);
-                let r = _mm_sub_sd(
-                    _mm_sub_sd(x, _mm_mul_sd(k, _mm_set_sd(PI_HI))),
-                    _mm_mul_sd(k, _mm_set_sd(PI_LO)),
-                );
-                (r, t)
-            } else {
-                (x, x)
-            };
-            let z = _mm_mul_sd(r, r);
-            let zz = _mm_unpacklo_pd(z, z);
-            // (r, 1 − z/2) + (r·z, z·z)·(S(z), C(z)).
-            let a = _mm_unpacklo_pd(r, _mm_sub_sd(_mm_set_sd(1.0), _mm_mul_sd(_mm_set_sd(0.5), z)));
-            let b = _mm_mul_pd(_mm_unpacklo_pd(r, z), zz);
-            let pairs: [__m128d; N] = core::array::from_fn(|i| _mm_set_pd(COS[i], SIN[i]));
-            let p = estrin(zz, pairs, |a, b| _mm_add_pd(a, b), |a, b| _mm_mul_pd(a, b));
-            let v = _mm_add_pd(a, _mm_mul_pd(b, p));
-            // The sine takes the sign of r (also −0); lane 1 of the mask is clear.
-            let v = _mm_or_pd(v, _mm_and_pd(a, _mm_set_pd(0.0, -0.0)));
-            if !REDUCE {
-                return v;
-            }
-            // Odd k negates both: bit 0 of t's pattern, moved to the sign bit of both lanes.
-            let flip = _mm_slli_epi64::<63>(_mm_castpd_si128(_mm_unpacklo_pd(t, t)));
-            _mm_xor_pd(v, _mm_castsi128_pd(flip))
-        }
-    }
-
     /// The f32 axis–angle quaternion (a·sin h, cos h), h = angle/2, for |h| ≤ [`LIMIT`],
     /// every component rounded once from f64 (the f32 axis times the f64 sine is exact before
     /// that rounding but for one f64 rounding).
@@ -1780,9 +1703,6 @@ pub(crate) mod trig {
             let a = args(0x9e37_79b9_7f4a_7c15, 200_000);
             for p in a.chunks_exact(2) {
                 check_scaled::<true>([p[0], p[1]]);
-                for &x in p {
-                    assert_eq!(bits(sin_cos1(x)), bits(sin_cos_ref(x)), "x = {x:e}");
-                }
                 let axis = [p[1] as f32 * 0.25, -0.5, 0.75];
                 let angle = p[0] as f32;
                 let got = axis_angle_f32(axis, angle);
@@ -1818,9 +1738,6 @@ pub(crate) mod trig {
                 assert!(x.abs() <= SMALL);
                 let t = x * FRAC_1_PI + MAGIC;
                 assert_eq!(t.to_bits(), MAGIC.to_bits(), "x = {x:e}");
-            }
-            for &x in &xs {
-                assert_eq!(bits(sin_cos1_small(x)), bits(sin_cos_ref(x)), "x = {x:e}");
             }
             // The scaled forms promise f32-derived whole angles: no subnormal halves.
             let f32_like: Vec<f64> = xs.iter().copied().filter(|x| *x == 0.0 || x.abs() >= 1e-45).collect();
@@ -1871,7 +1788,8 @@ pub(crate) mod trig {
             }
             assert!(differ < 100, "{differ} results differ from the library's by an f32 ulp");
             assert_eq!(sin_cos_ref(-0.0).0.to_bits(), (-0.0f64).to_bits());
-            assert_eq!(sin_cos1(-0.0).0.to_bits(), (-0.0f64).to_bits());
+            assert_eq!(half_sin_cos1_scaled::<true, false>(-0.0).0.to_bits(), (-0.0f64).to_bits());
+            assert_eq!(half_sin_cos1_scaled::<false, false>(-0.0).0.to_bits(), (-0.0f64).to_bits());
         }
     }
 }
