@@ -92,15 +92,20 @@ impl<T: Real> Quaternion<T> {
         // f32: sine and cosine in f64 (`simd::trig`), each component rounded once from the f64
         // product instead of rounding the sine first; angles within ±π without the reduction
         // (same bits, a shorter chain). (|angle| ≤ 2·LIMIT is false for NaN, ±∞.)
-        if core::mem::size_of::<T>() == 4 && angle.abs() <= T::from_f64(2.0 * crate::simd::trig::LIMIT) {
-            use crate::simd::trig::{axis_angle_f32, axis_angle_f32_small, SMALL_ANGLE_F32};
-            let (a, angle) = ([axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()], angle.to_f32());
-            let q = if angle.abs() <= SMALL_ANGLE_F32 {
-                axis_angle_f32_small(a, angle)
+        // The usual range is tested first: one comparison on its path.
+        if core::mem::size_of::<T>() == 4 {
+            use crate::simd::trig::{axis_angle_f32, axis_angle_f32_small, LIMIT, SMALL_ANGLE_F32};
+            let (a, t) = ([axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()], angle.to_f32());
+            let q = if t.abs() <= SMALL_ANGLE_F32 {
+                Some(axis_angle_f32_small(a, t))
+            } else if t.abs() <= 2.0 * LIMIT as f32 {
+                Some(axis_angle_f32(a, t))
             } else {
-                axis_angle_f32(a, angle)
+                None
             };
-            return Self::from_array(q.map(|v| T::from_f64(v as f64)));
+            if let Some(q) = q {
+                return Self::from_array(q.map(|v| T::from_f64(v as f64)));
+            }
         }
         let (s, c) = (angle * T::HALF).sin_cos();
         Self::from_scalar_vector(c, axis * s)
@@ -294,6 +299,60 @@ mod tests {
             let got = Quat::from_axis_angle(axis, angle).to_array();
             assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{axis:?} {angle:e}");
         }
+    }
+
+    /// The f32 kernel at the edges of its inputs, bit for bit: subnormal, tiny and signed-zero
+    /// angles (the sine keeps the sign of −0), the ends of the reduction-free range and of the
+    /// polynomial's (2·LIMIT is the last angle on the kernel; the next f32 and NaN, ±∞ go to
+    /// the library), and axes with subnormal, signed-zero and ±1 components.
+    #[test]
+    fn f32_from_axis_angle_edges_bitwise() {
+        let up = |x: f32| f32::from_bits(x.to_bits() + 1);
+        let down = |x: f32| f32::from_bits(x.to_bits() - 1);
+        let top = crate::simd::trig::SMALL_ANGLE_F32;
+        let limit = 2.0 * crate::simd::trig::LIMIT as f32;
+        let mut angles =
+            vec![1e-45, -1e-45, 3e-39, f32::MIN_POSITIVE, 1e-20, 0.0, -0.0, top, down(top), up(top)];
+        angles.extend([
+            limit,
+            down(limit),
+            1.0,
+            2.0,
+            core::f32::consts::FRAC_PI_2,
+            3.0 * core::f32::consts::FRAC_PI_2,
+            1000.5,
+        ]);
+        let angles: Vec<f32> = angles.iter().flat_map(|&a| [a, -a]).collect();
+        let h = core::f32::consts::FRAC_1_SQRT_2;
+        let axes = [
+            Vec3::X,
+            -Vec3::Y,
+            Vec3::new(-0.0, 0.0, -1.0),
+            Vec3::new(1.0, 1e-40, -1e-45),
+            Vec3::new(h, -h, 1e-38),
+            Vec3::new(0.48, -0.6, 0.64),
+        ];
+        for &angle in &angles {
+            let (s, c) = sin_cos_ref(angle as f64 * 0.5);
+            for axis in axes {
+                let a = axis.cast::<f64>();
+                let want = [a.x * s, a.y * s, a.z * s, c].map(|v| v as f32);
+                let got = Quat::from_axis_angle(axis, angle).to_array();
+                assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{axis:?} {angle:e}");
+            }
+        }
+        // The reference is not the library's sine: these go to the library.
+        for angle in [up(limit), -up(limit), 1e30, f32::INFINITY, f32::NEG_INFINITY] {
+            let axis = Vec3::new(0.48, -0.6, 0.64);
+            let (s, c) = (angle * 0.5).sin_cos();
+            let want = [axis.x * s, axis.y * s, axis.z * s, c].map(f32::to_bits);
+            assert_eq!(Quat::from_axis_angle(axis, angle).to_array().map(f32::to_bits), want, "{angle:e}");
+        }
+        assert!(Quat::from_axis_angle(Vec3::Z, f32::NAN).to_array().iter().all(|v| v.is_nan()));
+        // −0: the sine is −0, so every axis product is −0 (+0·−0 too), the cosine 1.
+        let nz = (-0.0f32).to_bits();
+        let q = Quat::from_axis_angle(Vec3::X, -0.0);
+        assert_eq!(q.to_array().map(f32::to_bits), [nz, nz, nz, 1.0f32.to_bits()]);
     }
 
     /// The f32 axis rotations are the reference sine and cosine of the half angle rounded

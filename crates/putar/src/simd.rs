@@ -1466,8 +1466,9 @@ pub(crate) mod trig {
     // The forms below take whole angles a = 2x, so no halving sits at the head of the chain:
     // with R = 2r and Z = R² = 4z (both exact), F·sin x = (F/2)·R + (R·Z)·(F/8)·S(Z/4) and
     // F·cos x = (F − (F/8)·Z) + Z²·(F/16)·C(Z/4): the reference's operations scaled by powers
-    // of two, so F times the reference's bits. F = 2 for the two-lane form and the axis–angle
-    // kernel, F = ¼ for the third Euler factor (2·2·¼ leaves the product unscaled).
+    // of two, so F times the reference's bits. F = 2 for the two-lane form and the axis
+    // rotations, F = ¼ for the third Euler factor (2·2·¼ leaves the product unscaled), F = 1 for
+    // the axis–angle kernel.
     #[cfg(target_arch = "x86_64")]
     const SIN_X2: [f64; N] = scaled!(SIN, 0.25);
     #[cfg(target_arch = "x86_64")]
@@ -1476,6 +1477,10 @@ pub(crate) mod trig {
     const SIN_Q: [f64; N] = scaled!(SIN, 1.0 / 32.0);
     #[cfg(target_arch = "x86_64")]
     const COS_Q: [f64; N] = scaled!(COS, 1.0 / 64.0);
+    #[cfg(target_arch = "x86_64")]
+    const SIN_X1: [f64; N] = scaled!(SIN, 0.125);
+    #[cfg(target_arch = "x86_64")]
+    const COS_X1: [f64; N] = scaled!(COS, 0.0625);
 
     /// (2·sin(a/2), 2·cos(a/2)) of two f32 angles (as f64) at once, each |a| ≤ 2·[`LIMIT`]
     /// (≤ 2·[`SMALL`] without `REDUCE`): twice the reference's bits for a/2, lane for lane.
@@ -1614,25 +1619,60 @@ pub(crate) mod trig {
         axis_angle_f32_in::<false>(a, angle)
     }
 
-    /// [`axis_angle_f32`] (`REDUCE`) or [`axis_angle_f32_small`].
+    /// [`axis_angle_f32`] (`REDUCE`) or [`axis_angle_f32_small`]. Its own evaluation of the
+    /// reference's operations with F = 1 (so the sine and cosine come out unscaled and the
+    /// axis needs no halving): the angle in both lanes from the start, so z, z² and z⁴ are
+    /// whole-register products with no broadcast on the chain, and the lead (½·R, 1 − ⅛·Z) is
+    /// one multiply-add of (R, Z). Same bits as `half_sin_cos1_pd` halved, fewer operations.
     #[inline(always)]
     fn axis_angle_f32_in<const REDUCE: bool>(a: [f32; 3], angle: f32) -> [f32; 4] {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: SSE2 is x86-64 baseline; the loads read the 8 bytes of a[0..2] and the 4 of
-        // a[2], the store writes the 16 bytes of `out` (all unaligned).
+        // a[2], the store writes the 16 bytes of `out` (all unaligned); the inline mulpd reads
+        // and writes one register only.
         unsafe {
             use core::arch::x86_64::*;
             // (a_z, angle) converted as one whole-register cvtps2pd (a cvtss2sd of the angle
             // would merge into its destination register: a false dependency).
             let za = _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&a[2]), _mm_set_ss(angle)));
-            // (2 sin h, 2 cos h) from the whole angle; the halving goes on the other factor,
-            // off the chain: (a/2)·(2 sin h) = a·sin h exactly.
-            let sc = half_sin_cos1_pd::<REDUCE, false>(_mm_cvtsd_f64(_mm_unpackhi_pd(za, za)));
-            let half = _mm_set1_pd(0.5);
+            let x = _mm_unpackhi_pd(za, za);
+            let (r, flip) = if REDUCE {
+                // The reference's reduction of a/2, doubled: k = round(a/2π), R = 2r.
+                let magic = _mm_set1_pd(MAGIC);
+                let t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(0.5 * FRAC_1_PI)), magic);
+                let k = _mm_sub_pd(t, magic);
+                let r = _mm_sub_pd(
+                    _mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(2.0 * PI_HI))),
+                    _mm_mul_pd(k, _mm_set1_pd(2.0 * PI_LO)),
+                );
+                // Odd k: bit 0 of t's pattern, moved to the sign bit.
+                (r, _mm_castsi128_pd(_mm_slli_epi64::<63>(_mm_castpd_si128(t))))
+            } else {
+                (x, _mm_setzero_pd())
+            };
+            // z = r·r as an opaque mulpd: the compiler otherwise multiplies the lanes before
+            // broadcasting (z, z², z⁴ each a product then a shuffle, all on the chain).
+            let z: __m128d;
+            core::arch::asm!(
+                "mulpd {0}, {0}",
+                inout(xmm_reg) r => z,
+                options(pure, nomem, nostack, preserves_flags),
+            );
+            let pairs: [__m128d; N] = core::array::from_fn(|i| _mm_set_pd(COS_X1[i], SIN_X1[i]));
+            let p = estrin(z, pairs, |a, b| _mm_add_pd(a, b), |a, b| _mm_mul_pd(a, b));
+            // (½·R, 1 − ⅛·Z) + (R·Z, Z·Z)·(⅛·S(Z/4), 1/16·C(Z/4)); ½·R + 0 loses only the
+            // sign of −0, which the OR below restores (1 + (−⅛·Z) is 1 − ⅛·Z exactly).
+            let rz = _mm_move_sd(z, r);
+            let lead = _mm_add_pd(_mm_mul_pd(rz, _mm_set_pd(-0.125, 0.5)), _mm_set_pd(1.0, 0.0));
+            let v = _mm_add_pd(lead, _mm_mul_pd(_mm_mul_pd(rz, z), p));
+            // The sine takes the sign of R (also −0); lane 1 of the mask is clear.
+            let v = _mm_or_pd(v, _mm_and_pd(rz, _mm_set_pd(0.0, -0.0)));
+            // Odd k negates both.
+            let v = if REDUCE { _mm_xor_pd(v, flip) } else { v };
             let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
-            let lo = _mm_mul_pd(_mm_mul_pd(lo, half), _mm_unpacklo_pd(sc, sc));
-            // (a_z/2, 1/2)·(2 sin, 2 cos).
-            let hi = _mm_mul_pd(_mm_mul_pd(_mm_move_sd(_mm_set1_pd(1.0), za), half), sc);
+            let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(v, v));
+            // (a_z, 1)·(sin, cos).
+            let hi = _mm_mul_pd(_mm_move_sd(_mm_set1_pd(1.0), za), v);
             let mut out = [0.0f32; 4];
             _mm_storeu_ps(out.as_mut_ptr(), _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
             out
