@@ -96,7 +96,9 @@ impl<T: Real> Quaternion<T> {
         if core::mem::size_of::<T>() == 4 {
             use crate::simd::trig::{axis_angle_f32, axis_angle_f32_small, LIMIT, SMALL_ANGLE_F32};
             let (a, t) = ([axis.x.to_f32(), axis.y.to_f32(), axis.z.to_f32()], angle.to_f32());
-            let q = if t.abs() <= SMALL_ANGLE_F32 {
+            // 0 < |t| ≤ SMALL_ANGLE_F32 as one unsigned comparison of the bits (0 wraps to the
+            // top, NaN is above).
+            let q = if (t.to_bits() & 0x7fff_ffff).wrapping_sub(1) < SMALL_ANGLE_F32.to_bits() {
                 Some(axis_angle_f32_small(a, t))
             } else if t.abs() <= 2.0 * LIMIT as f32 {
                 Some(axis_angle_f32(a, t))

@@ -1612,8 +1612,9 @@ pub(crate) mod trig {
         axis_angle_f32_in::<true>(a, angle)
     }
 
-    /// [`axis_angle_f32`] for |angle| ≤ [`SMALL_ANGLE_F32`] (|h| ≤ [`SMALL`]): the same bits
-    /// without the reduction.
+    /// [`axis_angle_f32`] for 0 < |angle| ≤ [`SMALL_ANGLE_F32`] (|h| ≤ [`SMALL`]): the same
+    /// bits without the reduction. Not at ±0: without the sign fix (one operation on the chain)
+    /// the sine of −0 comes out +0; callers send ±0 to [`axis_angle_f32`].
     #[inline(always)]
     pub(crate) fn axis_angle_f32_small(a: [f32; 3], angle: f32) -> [f32; 4] {
         axis_angle_f32_in::<false>(a, angle)
@@ -1660,15 +1661,18 @@ pub(crate) mod trig {
             );
             let pairs: [__m128d; N] = core::array::from_fn(|i| _mm_set_pd(COS_X1[i], SIN_X1[i]));
             let p = estrin(z, pairs, |a, b| _mm_add_pd(a, b), |a, b| _mm_mul_pd(a, b));
-            // (½·R, 1 − ⅛·Z) + (R·Z, Z·Z)·(⅛·S(Z/4), 1/16·C(Z/4)); ½·R + 0 loses only the
-            // sign of −0, which the OR below restores (1 + (−⅛·Z) is 1 − ⅛·Z exactly).
+            // (½·R, 1 − ⅛·Z) + (R·Z, Z·Z)·(⅛·S(Z/4), 1/16·C(Z/4)) (1 + (−⅛·Z) is 1 − ⅛·Z
+            // exactly); the sum loses the sign of R = −0, which only the reducing form sees.
             let rz = _mm_move_sd(z, r);
             let lead = _mm_add_pd(_mm_mul_pd(rz, _mm_set_pd(-0.125, 0.5)), _mm_set_pd(1.0, 0.0));
             let v = _mm_add_pd(lead, _mm_mul_pd(_mm_mul_pd(rz, z), p));
-            // The sine takes the sign of R (also −0); lane 1 of the mask is clear.
-            let v = _mm_or_pd(v, _mm_and_pd(rz, _mm_set_pd(0.0, -0.0)));
-            // Odd k negates both.
-            let v = if REDUCE { _mm_xor_pd(v, flip) } else { v };
+            let v = if REDUCE {
+                // The sine takes the sign of R (also −0: only this form sees zero angles); lane
+                // 1 of the mask is clear. Odd k negates both.
+                _mm_xor_pd(_mm_or_pd(v, _mm_and_pd(rz, _mm_set_pd(0.0, -0.0))), flip)
+            } else {
+                v
+            };
             let lo = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(a.as_ptr() as *const f64)));
             let lo = _mm_mul_pd(lo, _mm_unpacklo_pd(v, v));
             // (a_z, 1)·(sin, cos).
@@ -1756,7 +1760,8 @@ pub(crate) mod trig {
         /// The reduction-free forms equal the reference bit for bit over the whole of
         /// |x| ≤ SMALL: uniform, the ends ±SMALL and the doubles just inside them, near ±π/4,
         /// tiny, subnormal and signed zeros; so do the f32 axis–angle forms up to
-        /// ±SMALL_ANGLE_F32, which is the largest f32 whose half is within SMALL.
+        /// ±SMALL_ANGLE_F32, which is the largest f32 whose half is within SMALL (except at ±0,
+        /// which their caller sends to the reducing form).
         #[test]
         fn small_forms_match_reference_bitwise() {
             let below = |x: f64| f64::from_bits(x.to_bits() - 1);
@@ -1787,8 +1792,8 @@ pub(crate) mod trig {
             let top = SMALL_ANGLE_F32;
             assert!(top as f64 * 0.5 <= SMALL && f32::from_bits(top.to_bits() + 1) as f64 * 0.5 > SMALL);
             let mut angles: Vec<f32> =
-                vec![top, -top, f32::from_bits(top.to_bits() - 1), 0.0, -0.0, 1e-45, -1e-30];
-            angles.extend(xs.iter().map(|&x| (2.0 * x) as f32).filter(|a| a.abs() <= top));
+                vec![top, -top, f32::from_bits(top.to_bits() - 1), 1e-45, -1e-45, -1e-30];
+            angles.extend(xs.iter().map(|&x| (2.0 * x) as f32).filter(|a| a.abs() <= top && *a != 0.0));
             for (i, &angle) in angles.iter().enumerate() {
                 let axis = [0.6 - (i % 7) as f32 * 0.1, -0.48, 0.64];
                 let (rs, rc) = sin_cos_ref(angle as f64 * 0.5);
