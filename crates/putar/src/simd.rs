@@ -1653,7 +1653,16 @@ pub(crate) mod trig {
             };
             // z = r·r as an opaque mulpd: the compiler otherwise multiplies the lanes before
             // broadcasting (z, z², z⁴ each a product then a shuffle, all on the chain).
+            // The VEX form when the build has AVX: a legacy-SSE instruction among VEX ones costs
+            // a state transition on older Intel cores.
             let z: __m128d;
+            #[cfg(target_feature = "avx")]
+            core::arch::asm!(
+                "vmulpd {0}, {0}, {0}",
+                inout(xmm_reg) r => z,
+                options(pure, nomem, nostack, preserves_flags),
+            );
+            #[cfg(not(target_feature = "avx"))]
             core::arch::asm!(
                 "mulpd {0}, {0}",
                 inout(xmm_reg) r => z,
