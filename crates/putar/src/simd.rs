@@ -859,19 +859,53 @@ impl SingleOps for f32 {
     }
 }
 
+/// `pshufd` of an f32 register with the literal immediate `$imm` (lane i of the result is
+/// lane `($imm >> 2i) & 3` of the input), as inline assembly. The intrinsic form
+/// (`_mm_shuffle_epi32` between casts) is turned back into `shufps` by LLVM, and SSE2's
+/// `shufps` overwrites its input, so a shuffle of a value still needed afterwards costs a
+/// register copy first; `pshufd` writes a fresh register. The copies are what the f32
+/// inverse loop is bound by (front end, not the divider: objdump + llvm-mca znver3).
+#[cfg(target_arch = "x86_64")]
+macro_rules! pshufd {
+    ($imm:literal, $v:expr) => {{
+        let v: core::arch::x86_64::__m128 = $v;
+        let out: core::arch::x86_64::__m128;
+        // SAFETY: pshufd is SSE2, part of the x86-64 baseline; it reads and writes registers
+        // only (no memory, stack or flags).
+        unsafe {
+            core::arch::asm!(
+                concat!("pshufd {o}, {i}, ", $imm),
+                o = lateout(xmm_reg) out,
+                i = in(xmm_reg) v,
+                options(pure, nomem, nostack, preserves_flags),
+            )
+        };
+        out
+    }};
+}
+
+/// The sum of the four lanes of `p` in all four lanes, as (p₀ + p₁) + (p₂ + p₃) (the order of
+/// [`norm2_pairwise_f32`]; within each pair addition commutes, so every lane has the same bits).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn hsum_splat(p: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    use core::arch::x86_64::_mm_add_ps;
+    // (p₀ + p₁, p₁ + p₀, p₂ + p₃, p₃ + p₂): each pair summed in both of its lanes.
+    let pairs = pshufd!("0xb1", p);
+    // SAFETY: SSE is part of the x86-64 baseline; the addition only touches registers.
+    let t = unsafe { _mm_add_ps(p, pairs) };
+    // Swap the halves and add.
+    let halves = pshufd!("0x4e", t);
+    // SAFETY: as above.
+    unsafe { _mm_add_ps(t, halves) }
+}
+
 /// ‖q‖² of the loaded quaternion in all four lanes, summed as in [`norm2_pairwise_f32`].
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn norm2_splat(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
     // SAFETY: SSE is part of the x86-64 baseline; these intrinsics only touch registers.
-    unsafe {
-        use core::arch::x86_64::*;
-        let sq = _mm_mul_ps(v, v);
-        // (x² + y², y² + x², z² + w², w² + z²): the two halves are each summed in all lanes.
-        let t = _mm_add_ps(sq, _mm_shuffle_ps::<0b10_11_00_01>(sq, sq));
-        // Swap the halves and add: every lane is (x² + y²) + (z² + w²) (addition commutes).
-        _mm_add_ps(t, _mm_shuffle_ps::<0b01_00_11_10>(t, t))
-    }
+    hsum_splat(unsafe { core::arch::x86_64::_mm_mul_ps(v, v) })
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -935,9 +969,7 @@ impl SingleOps for f32 {
             use core::arch::x86_64::*;
             let va = _mm_loadu_ps(a.as_ptr());
             let vb = _mm_loadu_ps(b.as_ptr());
-            let p = _mm_mul_ps(va, vb);
-            let s = _mm_add_ps(p, _mm_shuffle_ps::<0b10_11_00_01>(p, p));
-            let d = _mm_add_ps(s, _mm_shuffle_ps::<0b01_00_11_10>(s, s));
+            let d = hsum_splat(_mm_mul_ps(va, vb));
             // The sign bit of d in every lane: −b where d has its sign bit set.
             let e = _mm_xor_ps(vb, _mm_and_ps(d, _mm_set1_ps(-0.0)));
             let l = _mm_add_ps(va, _mm_mul_ps(_mm_sub_ps(e, va), _mm_set1_ps(t)));
@@ -1217,6 +1249,145 @@ mod tests {
 
     fn norm2(q: [f32; 4]) -> f32 {
         super::norm2_pairwise_f32(q)
+    }
+
+    /// Component values at the edges of the f32 inverse / normalize / nlerp paths: signed
+    /// zeros, units, a subnormal, values whose squares leave the (1e-30, 1e30) range, the
+    /// largest finite, infinities and NaNs of both signs.
+    const EDGE_F32: [f32; 14] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        0.5,
+        1e-40,
+        -1e-16,
+        1e-15,
+        2e15,
+        -3e38,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::NAN,
+        -f32::NAN,
+    ];
+
+    /// Inverse and normalize against the reference (hot formula in range, rescaling path
+    /// outside), bit for bit, on every quaternion with components from [`EDGE_F32`] (14⁴).
+    #[test]
+    fn inverse_and_normalize_edge_grid_bitwise() {
+        let (mut hot, mut cold) = (0, 0);
+        for i in 0..EDGE_F32.len().pow(4) {
+            let q: [f32; 4] =
+                core::array::from_fn(|k| EDGE_F32[i / EDGE_F32.len().pow(k as u32) % EDGE_F32.len()]);
+            let quat = Quat::from_array(q);
+            let inv_ref = inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
+            let norm_ref =
+                normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
+            let (inv, norm) = (quat.inverse().to_array(), quat.normalize().to_array());
+            assert!(same_bits(inv, inv_ref), "inverse of {q:?}: {inv:?}, reference {inv_ref:?}");
+            assert!(same_bits(norm, norm_ref), "normalize of {q:?}: {norm:?}, reference {norm_ref:?}");
+            if super::in_range_f32(norm2(q)) {
+                hot += 1;
+            } else {
+                cold += 1;
+            }
+        }
+        assert!(hot > 1_000 && cold > 10_000, "hot {hot}, cold {cold}");
+    }
+
+    /// Inverse and normalize across both ends of the hot range: single-component and
+    /// two-component quaternions whose ‖q‖² falls within a few ulps of 1e-30 and of 1e30, on
+    /// both sides of each bound (each side must be hit), bit for bit against the reference.
+    #[test]
+    fn inverse_and_normalize_range_bounds_bitwise() {
+        let lo = 1e-30f32.to_bits();
+        let hi = 1e30f32.to_bits();
+        let mut seen = [[0u32; 2]; 2]; // [bound][inside]
+        for (bi, bound) in [lo, hi].into_iter().enumerate() {
+            let root = f32::from_bits(bound).sqrt().to_bits();
+            for dx in 0..64u32 {
+                let x = f32::from_bits(root - 32 + dx);
+                for (lane, y) in [(0usize, 0.0f32), (3, 0.0), (1, x * 1e-4), (2, -x * 0.5)] {
+                    let mut q = [0.0f32; 4];
+                    q[lane] = -x;
+                    q[(lane + 1) % 4] = y;
+                    let n2 = norm2(q).to_bits();
+                    if n2.abs_diff(bound) > 40 {
+                        continue;
+                    }
+                    let inside = super::in_range_f32(norm2(q));
+                    assert_eq!(inside, if bi == 0 { n2 > lo } else { n2 < hi }, "{q:?}: n2 bits {n2:#x}");
+                    seen[bi][inside as usize] += 1;
+                    let quat = Quat::from_array(q);
+                    let inv_ref =
+                        inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
+                    let norm_ref =
+                        normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
+                    let (inv, norm) = (quat.inverse().to_array(), quat.normalize().to_array());
+                    assert!(same_bits(inv, inv_ref), "inverse of {q:?}: {inv:?}, reference {inv_ref:?}");
+                    assert!(
+                        same_bits(norm, norm_ref),
+                        "normalize of {q:?}: {norm:?}, reference {norm_ref:?}"
+                    );
+                }
+            }
+        }
+        assert!(seen.iter().flatten().all(|&n| n >= 4), "bound sides hit: {seen:?}");
+    }
+
+    /// nlerp against the reference bit for bit on edge inputs: components from [`EDGE_F32`]
+    /// (random picks, plus every pair of the signed-zero / unit patterns, which includes
+    /// a component −0 against +0 and exactly orthogonal pairs whose dot is ±0), t at 0, −0, 1,
+    /// ½, outside [0, 1], subnormal, ±∞ and NaN. Where the two dot orders disagree on the sign
+    /// (dot within rounding of zero) the flip may differ and the pair is skipped.
+    #[test]
+    fn nlerp_edges_bitwise() {
+        use crate::quat::nlerp_scalar;
+        let ts =
+            [0.0f32, -0.0, 1.0, 0.5, 0.3, -0.25, 1.75, 1e-40, f32::INFINITY, f32::NEG_INFINITY, f32::NAN];
+        let small = [0.0f32, -0.0, 1.0, -1.0];
+        let mut cases: Vec<([f32; 4], [f32; 4])> = Vec::new();
+        let pick = |i: usize| -> [f32; 4] { core::array::from_fn(|k| small[i >> (2 * k) & 3]) };
+        for i in 0..256 {
+            for j in 0..256 {
+                cases.push((pick(i), pick(j)));
+            }
+        }
+        let mut state = 0x0dd1_5ea5_e5a1_7eedu64;
+        for _ in 0..100_000 {
+            let mut q = || -> [f32; 4] {
+                core::array::from_fn(|_| {
+                    let r = xorshift(&mut state);
+                    if r % 3 == 0 {
+                        EDGE_F32[(r >> 8) as usize % EDGE_F32.len()]
+                    } else {
+                        ((r >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+                    }
+                })
+            };
+            cases.push((q(), q()));
+        }
+        let (mut checked, mut flipped, mut skipped) = (0u32, 0u32, 0u32);
+        for (n, &(a, b)) in cases.iter().enumerate() {
+            let d_seq = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+            let d_pair = (a[0] * b[0] + a[1] * b[1]) + (a[2] * b[2] + a[3] * b[3]);
+            if d_seq.is_sign_negative() != d_pair.is_sign_negative() {
+                skipped += 1;
+                continue;
+            }
+            for (m, &t) in ts.iter().enumerate() {
+                if (n + m) % 3 != 0 && n >= 65_536 {
+                    continue; // a third of the t values on the random pairs
+                }
+                let (got, want) = (<f32 as SingleOps>::nlerp(a, b, t), nlerp_scalar(a, b, t));
+                assert!(same_bits(got, want), "nlerp({a:?}, {b:?}, {t}): {got:?}, reference {want:?}");
+                checked += 1;
+            }
+            flipped += d_pair.is_sign_negative() as u32;
+        }
+        assert!(checked > 1_000_000 && flipped > 20_000, "checked {checked}, flipped {flipped}");
+        // Sign disagreements need a NaN or a dot within rounding of zero (±0 sums here).
+        assert!(skipped < 1_000, "{skipped} pairs skipped");
     }
 
     /// The SIMD vector rotation equals the scalar reference bit for bit (unit, non-unit and
