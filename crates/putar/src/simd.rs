@@ -863,8 +863,7 @@ impl SingleOps for f32 {
 /// lane `($imm >> 2i) & 3` of the input), as inline assembly. The intrinsic form
 /// (`_mm_shuffle_epi32` between casts) is turned back into `shufps` by LLVM, and SSE2's
 /// `shufps` overwrites its input, so a shuffle of a value still needed afterwards costs a
-/// register copy first; `pshufd` writes a fresh register. The copies are what the f32
-/// inverse loop is bound by (front end, not the divider: objdump + llvm-mca znver3).
+/// register copy first; `pshufd` writes a fresh register.
 #[cfg(target_arch = "x86_64")]
 macro_rules! pshufd {
     ($imm:literal, $v:expr) => {{
@@ -884,28 +883,39 @@ macro_rules! pshufd {
     }};
 }
 
-/// The sum of the four lanes of `p` in all four lanes, as (p₀ + p₁) + (p₂ + p₃) (the order of
-/// [`norm2_pairwise_f32`]; within each pair addition commutes, so every lane has the same bits).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn hsum_splat(p: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
-    use core::arch::x86_64::_mm_add_ps;
-    // (p₀ + p₁, p₁ + p₀, p₂ + p₃, p₃ + p₂): each pair summed in both of its lanes.
-    let pairs = pshufd!("0xb1", p);
-    // SAFETY: SSE is part of the x86-64 baseline; the addition only touches registers.
-    let t = unsafe { _mm_add_ps(p, pairs) };
-    // Swap the halves and add.
-    let halves = pshufd!("0x4e", t);
-    // SAFETY: as above.
-    unsafe { _mm_add_ps(t, halves) }
-}
-
 /// ‖q‖² of the loaded quaternion in all four lanes, summed as in [`norm2_pairwise_f32`].
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn norm2_splat(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
     // SAFETY: SSE is part of the x86-64 baseline; these intrinsics only touch registers.
-    hsum_splat(unsafe { core::arch::x86_64::_mm_mul_ps(v, v) })
+    unsafe {
+        use core::arch::x86_64::*;
+        let sq = _mm_mul_ps(v, v);
+        // (x² + y², y² + x², z² + w², w² + z²): the two halves are each summed in all lanes.
+        let t = _mm_add_ps(sq, _mm_shuffle_ps::<0b10_11_00_01>(sq, sq));
+        // Swap the halves and add: every lane is (x² + y²) + (z² + w²) (addition commutes).
+        _mm_add_ps(t, _mm_shuffle_ps::<0b01_00_11_10>(t, t))
+    }
+}
+
+/// [`norm2_splat`] with its two shuffles as `pshufd`: the same lanes and additions, so the
+/// same bits, two register copies fewer. For the inverse, whose loop is bound by the front
+/// end (divps issues every 3 cycles on Zen 3, the loop was 21 instructions: objdump, llvm-mca
+/// znver3), measured 3.7 → 3.5 cycles. Normalize and nlerp keep `shufps`: they wait on the
+/// divider and on their dependency chain, measured no faster with `pshufd`, and on cores with
+/// an integer/floating-point bypass delay `pshufd` may add latency to that chain.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn norm2_splat_pshufd(v: core::arch::x86_64::__m128) -> core::arch::x86_64::__m128 {
+    use core::arch::x86_64::{_mm_add_ps, _mm_mul_ps};
+    // SAFETY: SSE is part of the x86-64 baseline; the product only touches registers.
+    let sq = unsafe { _mm_mul_ps(v, v) };
+    let pairs = pshufd!("0xb1", sq);
+    // SAFETY: as above.
+    let t = unsafe { _mm_add_ps(sq, pairs) };
+    let halves = pshufd!("0x4e", t);
+    // SAFETY: as above.
+    unsafe { _mm_add_ps(t, halves) }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -969,7 +979,9 @@ impl SingleOps for f32 {
             use core::arch::x86_64::*;
             let va = _mm_loadu_ps(a.as_ptr());
             let vb = _mm_loadu_ps(b.as_ptr());
-            let d = hsum_splat(_mm_mul_ps(va, vb));
+            let p = _mm_mul_ps(va, vb);
+            let s = _mm_add_ps(p, _mm_shuffle_ps::<0b10_11_00_01>(p, p));
+            let d = _mm_add_ps(s, _mm_shuffle_ps::<0b01_00_11_10>(s, s));
             // The sign bit of d in every lane: −b where d has its sign bit set.
             let e = _mm_xor_ps(vb, _mm_and_ps(d, _mm_set1_ps(-0.0)));
             let l = _mm_add_ps(va, _mm_mul_ps(_mm_sub_ps(e, va), _mm_set1_ps(t)));
@@ -1042,7 +1054,7 @@ fn quat_inverse_sse(q: [f32; 4]) -> [f32; 4] {
     unsafe {
         use core::arch::x86_64::*;
         let v = _mm_loadu_ps(q.as_ptr());
-        let n2 = norm2_splat(v);
+        let n2 = norm2_splat_pshufd(v);
         let r = if in_range_f32(_mm_cvtss_f32(n2)) {
             _mm_div_ps(_mm_xor_ps(v, _mm_set_ps(0.0, -0.0, -0.0, -0.0)), n2)
         } else {
