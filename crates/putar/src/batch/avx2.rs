@@ -528,6 +528,23 @@ impl Lanes for F32x8 {
         // (asserted); chunk h goes to f32 4h and 36 + 4h, i.e. bytes 16h and 144 + 16h.
         unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, c) }
     }
+    const MAT3_ALIGN: usize = 32;
+    #[inline(always)]
+    fn store_mat3_aligned(r: [Self; 9], out: &mut [Matrix3<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
+        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
+        // As `stream_mat3`, with ordinary stores: the output is cached.
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, c, 9));
+        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); store k goes to f32 8k,
+        // 32-byte aligned (start asserted). AVX per the invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_store_ps(p.add(8 * k), *x);
+            }
+        }
+    }
 }
 
 impl Lanes for F64x4 {
@@ -748,6 +765,22 @@ impl Lanes for F64x4 {
         // Pair h's low half goes to f64 2h, its high half to f64 18 + 2h.
         // SAFETY: 4 repr(C) matrices are 36 contiguous f64 of the exclusive slice (asserted).
         unsafe { store_halves_18(out.as_mut_ptr() as *mut u8, pairs) }
+    }
+    const MAT3_ALIGN: usize = 32;
+    #[inline(always)]
+    fn store_mat3_aligned(r: [Self; 9], out: &mut [Matrix3<f64>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f64;
+        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
+        // As `stream_mat3`, with ordinary stores: the output is cached.
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, mat3_pairs_f64(r), 9));
+        // SAFETY: 36 f64 in bounds of the exclusive slice (asserted); store k goes to f64 4k,
+        // 32-byte aligned (start asserted). AVX per the invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_store_pd(p.add(4 * k), *x);
+            }
+        }
     }
 }
 

@@ -291,6 +291,13 @@ pub(crate) trait Lanes:
     fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
     /// Stores nine registers in memory order as `N` matrices.
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]);
+    /// The output alignment (bytes) `store_mat3_aligned` wants: 16, or 32 for backends that
+    /// then write whole aligned 256-bit registers.
+    const MAT3_ALIGN: usize = 16;
+    /// As `store_mat3`; `out` starts on a `MAT3_ALIGN` boundary.
+    fn store_mat3_aligned(r: [Self; 9], out: &mut [Matrix3<Self::S>]) {
+        Self::store_mat3(r, out)
+    }
 }
 
 /// P(z) by Horner's rule, coefficients highest degree first.
@@ -966,56 +973,109 @@ pub(crate) fn slerp_fast_pairs_each<L: Lanes>(a: &[Q<L>], b: &[Q<L>], t: &[L::S]
     pairs_each_t!(slerp_fast_lanes, scalar::slerp_fast_pairs_each, a, b, t, out)
 }
 
+/// `Quaternion::to_mat3`'s formulas with the products fused into the sums (19 operations
+/// instead of 24; a few ulp from the scalar path), lane by lane.
+#[inline(always)]
+fn mat3_lanes<L: Lanes>(q: [L; 4]) -> [L; 9] {
+    let [x, y, z, w] = q;
+    let one = L::splat(L::S::ONE);
+    let (x2, y2, z2) = (x + x, y + y, z + z);
+    let (one_yy, one_zz) = (one - y * y2, one - z * z2);
+    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+    [
+        y.neg_mul_add(y2, one_zz),
+        x.mul_add(y2, wz),
+        x.mul_sub(z2, wy),
+        x.mul_sub(y2, wz),
+        x.neg_mul_add(x2, one_zz),
+        y.mul_add(z2, wx),
+        x.mul_add(z2, wy),
+        y.mul_sub(z2, wx),
+        x.neg_mul_add(x2, one_yy),
+    ]
+}
+
+/// Fewer than `N` elements with `mat3_lanes` (the bits of a whole group: every lane is
+/// computed alone), through a padded copy.
+#[inline(always)]
+fn to_mat3_partial<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
+    let n = q.len().min(out.len());
+    if n == 0 {
+        return;
+    }
+    assert!(n < L::N && L::N <= 8);
+    let mut tq = [q[0]; 8];
+    tq[..n].copy_from_slice(&q[..n]);
+    let mut tm = [Matrix3::ZERO; 8];
+    L::store_mat3(mat3_lanes(L::load_quat(&tq)), &mut tm);
+    out[..n].copy_from_slice(&tm[..n]);
+}
+
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
     #[inline(always)]
     fn body<L: Lanes, const STREAM: bool>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
-        // Matrices are 36 (f32) or 72 (f64) bytes: with the output on a 16-byte boundary the
-        // 16-byte stores never straddle a cache line, which is measurably faster (≈ 10% in
-        // cache). So a scalar head of up to 3 elements first (streaming outputs are aligned
-        // already).
-        let addr = out.as_ptr() as usize;
         let size = core::mem::size_of::<Matrix3<L::S>>();
+        let n = q.len().min(out.len());
+        let (q, out) = (&q[..n], &mut out[..n]);
+        // Which elements take the scalar formulas is fixed by the 16-byte rule below (a head
+        // of up to 3 elements to a 16-byte boundary, and the tail after whole groups from
+        // there), so the results do not change with the store pattern.
+        let addr = out.as_ptr() as usize;
         let h = if STREAM { 0 } else { (0..4).find(|k| (addr + k * size) % 16 == 0).unwrap_or(0) };
-        let (head, out) = out.split_at_mut(h.min(out.len()));
-        let (qh, q) = q.split_at(h.min(q.len()));
+        let h = h.min(n);
+        let t = n - (n - h) % L::N;
+        let (out, tail) = out.split_at_mut(t);
+        let (q, qt) = q.split_at(t);
+        let (head, out) = out.split_at_mut(h);
+        let (qh, q) = q.split_at(h);
         scalar::to_mat3(qh, head);
-        let one = L::splat(L::S::ONE);
-        let mut cq = q.chunks_exact(L::N);
-        let mut co = out.chunks_exact_mut(L::N);
-        for (i, o) in (&mut cq).zip(&mut co) {
-            if STREAM {
+        scalar::to_mat3(qt, tail);
+        if STREAM {
+            for (i, o) in q.chunks_exact(L::N).zip(out.chunks_exact_mut(L::N)) {
                 prefetch_ahead::<L, _>(i);
-            } else {
-                prefetch_write_ahead::<L, _>(o);
-                let ahead = (i.as_ptr() as *const u8).wrapping_add(PREFETCH_WRITE_BYTES / 2);
-                L::prefetch(ahead);
-                L::prefetch(ahead.wrapping_add(64));
+                L::stream_mat3(mat3_lanes(L::load_quat(i)), o)
             }
-            let [x, y, z, w] = L::load_quat(i);
-            // `Quaternion::to_mat3`'s formulas with the products fused into the sums (19
-            // operations instead of 24; a few ulp from the scalar path).
-            let (x2, y2, z2) = (x + x, y + y, z + z);
-            let (one_yy, one_zz) = (one - y * y2, one - z * z2);
-            let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-            let m = [
-                y.neg_mul_add(y2, one_zz),
-                x.mul_add(y2, wz),
-                x.mul_sub(z2, wy),
-                x.mul_sub(y2, wz),
-                x.neg_mul_add(x2, one_zz),
-                y.mul_add(z2, wx),
-                x.mul_add(z2, wy),
-                y.mul_sub(z2, wx),
-                x.neg_mul_add(x2, one_yy),
-            ];
-            if STREAM {
-                L::stream_mat3(m, o)
+            return;
+        }
+        // The groups proper start on a `MAT3_ALIGN` boundary (whole aligned 256-bit stores on
+        // AVX2, which never straddle a cache line and fill lines coming from L2 faster than
+        // 16-byte ones); the elements before it and after the last whole group take the same
+        // lane formulas through a padded group.
+        let addr = out.as_ptr() as usize;
+        let a = (0..L::N).find(|k| (addr + k * size) % L::MAT3_ALIGN == 0);
+        let a = a.unwrap_or(0).min(out.len());
+        let (pre, out) = out.split_at_mut(a);
+        let (qp, q) = q.split_at(a);
+        to_mat3_partial::<L>(qp, pre);
+        let aligned = (addr + a * size) % L::MAT3_ALIGN == 0;
+        let store = |m: [L; 9], o: &mut [Matrix3<L::S>]| {
+            if aligned {
+                L::store_mat3_aligned(m, o)
             } else {
                 L::store_mat3(m, o)
             }
+        };
+        // Software-pipelined: group g + 1 is loaded before group g is computed and stored, so
+        // the next loads overlap this group's arithmetic, shuffles and stores (the
+        // out-of-order window alone does not do it). Computing g + 1 ahead as well was faster
+        // in some processes but spilled registers to the stack, whose address then decided
+        // the speed: one stage keeps every value in registers.
+        let groups = q.len() / L::N;
+        let (qg, qr) = q.split_at(groups * L::N);
+        let (og, or) = out.split_at_mut(groups * L::N);
+        if groups > 0 {
+            let mut ld = L::load_quat(qg);
+            let (body, last) = og.split_at_mut((groups - 1) * L::N);
+            for (g, o) in body.chunks_exact_mut(L::N).enumerate() {
+                prefetch_write_ahead::<L, _>(o);
+                let cur = ld;
+                ld = L::load_quat(&qg[(g + 1) * L::N..]);
+                store(mat3_lanes(cur), o);
+            }
+            store(mat3_lanes(ld), last);
         }
-        scalar::to_mat3(cq.remainder(), co.into_remainder());
+        to_mat3_partial::<L>(qr, or);
     }
     with_stream!(L, body, (q), out, scalar::to_mat3)
 }

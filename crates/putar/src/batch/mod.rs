@@ -1206,4 +1206,121 @@ mod tests {
             }
         }
     }
+
+    /// `quats_to_mat3` on every backend gives, bit for bit, the scalar formulas for the
+    /// elements the kernels have always given to the scalar path (a head up to the first
+    /// 16-byte boundary of the output, and the tail after the last whole group from there)
+    /// and the fused lane formulas for all others, whatever the start's alignment, so the
+    /// 32-byte alignment of the stores and the pipelining change no bit. Lengths around the
+    /// group sizes, every start phase of a 36- or 72-byte element, and edge inputs.
+    #[cfg(feature = "std")]
+    #[test]
+    fn to_mat3_bits_follow_the_fixed_scalar_split() {
+        macro_rules! check {
+            ($t:ty) => {{
+                type Q = crate::Quaternion<$t>;
+                type M = crate::Matrix3<$t>;
+                let flat = |m: &M| {
+                    let (a, b, c) = (m.x_axis, m.y_axis, m.z_axis);
+                    [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
+                };
+                // The lane formulas: fused on AVX2; SSE2 has no FMA, so its `mul_add` family
+                // rounds the product first.
+                let lanes = |q: &Q, fma: bool| -> [$t; 9] {
+                    let ma = |a: $t, b: $t, c: $t| if fma { a.mul_add(b, c) } else { a * b + c };
+                    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+                    let (x2, y2, z2) = (x + x, y + y, z + z);
+                    let (one_yy, one_zz) = (1.0 - y * y2, 1.0 - z * z2);
+                    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+                    [
+                        ma(-y, y2, one_zz),
+                        ma(x, y2, wz),
+                        ma(x, z2, -wy),
+                        ma(x, y2, -wz),
+                        ma(-x, x2, one_zz),
+                        ma(y, z2, wx),
+                        ma(x, z2, wy),
+                        ma(y, z2, -wx),
+                        ma(-x, x2, one_yy),
+                    ]
+                };
+                let same = |a: $t, b: $t| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                let mut s = 0x9e37_79b9_7f4a_7c15u64;
+                let mut r = move || {
+                    s ^= s << 13;
+                    s ^= s >> 7;
+                    s ^= s << 17;
+                    (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+                };
+                let edge: [$t; 8] = [
+                    0.0,
+                    -0.0,
+                    <$t>::MIN_POSITIVE / 8.0,
+                    1e30,
+                    -1e30,
+                    <$t>::NAN,
+                    <$t>::INFINITY,
+                    <$t>::NEG_INFINITY,
+                ];
+                let size = core::mem::size_of::<M>();
+                for b in Backend::ALL.into_iter().filter(|b| b.is_available()) {
+                    let n_lanes = match b {
+                        Backend::Scalar => 0,
+                        Backend::Sse2 => 16 / core::mem::size_of::<$t>(),
+                        Backend::Avx2 => 32 / core::mem::size_of::<$t>(),
+                    };
+                    let k = <$t as BatchReal>::kernels(b);
+                    for n in [0usize, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 1023, 1024] {
+                        for off in 0..9 {
+                            let q: Vec<Q> = (0..n)
+                                .map(|i| {
+                                    if i % 13 == 5 {
+                                        let e = edge[(i / 13) % edge.len()];
+                                        Q { x: e, y: 0.5, z: -0.5, w: 0.5 }
+                                    } else {
+                                        let v = [r(), r(), r(), r()];
+                                        let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                                        Q {
+                                            x: (v[0] / l) as $t,
+                                            y: (v[1] / l) as $t,
+                                            z: (v[2] / l) as $t,
+                                            w: (v[3] / l) as $t,
+                                        }
+                                    }
+                                })
+                                .collect();
+                            let fill = M::from_cols(crate::Vector3::X, crate::Vector3::X, crate::Vector3::X);
+                            let mut buf = vec![fill; n + off + 1];
+                            let out = &mut buf[off..off + n];
+                            let addr = out.as_ptr() as usize;
+                            (k.to_mat3)(&q, out);
+                            let h = (0..4).find(|j| (addr + j * size) % 16 == 0).unwrap_or(0).min(n);
+                            let t = if n_lanes == 0 { 0 } else { n - (n - h) % n_lanes };
+                            for (i, (qi, mi)) in q.iter().zip(out.iter()).enumerate() {
+                                let want = if n_lanes == 0 || i < h || i >= t {
+                                    flat(&qi.to_mat3())
+                                } else {
+                                    lanes(qi, b == Backend::Avx2)
+                                };
+                                let got = flat(mi);
+                                assert!(
+                                    want.iter().zip(&got).all(|(a, b)| same(*a, *b)),
+                                    "{} {} n={n} off={off} i={i}: {want:?} vs {got:?}",
+                                    b.name(),
+                                    stringify!($t)
+                                );
+                            }
+                            assert!(
+                                buf[..off].iter().chain(&buf[off + n..]).all(|m| *m == fill),
+                                "{} wrote outside",
+                                b.name()
+                            );
+                        }
+                    }
+                }
+            }};
+        }
+        check!(f32);
+        check!(f64);
+    }
 }
