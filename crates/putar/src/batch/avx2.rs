@@ -322,6 +322,23 @@ impl Lanes for F32x8 {
         // halves go to f32 4k and 12 + 4k.
         unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
     }
+    const VEC3_ALIGN: usize = 32;
+    #[inline(always)]
+    fn store_vec3_aligned(r: [Self; 3], out: &mut [Vector3<f32>]) {
+        assert!(out.len() >= 8);
+        let p = out.as_mut_ptr() as *mut f32;
+        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
+        let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
+        // As `stream_vec3`, with ordinary stores: the output is cached.
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [a, b, c], 3));
+        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); store k goes to f32 8k,
+        // 32-byte aligned (start asserted). AVX per the invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_store_ps(p.add(8 * k), *x);
+            }
+        }
+    }
     #[inline(always)]
     fn has_stream() -> bool {
         true
@@ -660,6 +677,28 @@ impl Lanes for F64x4 {
         // SAFETY: 12 f64 (96 bytes) in bounds of the exclusive slice (asserted); c[k]'s halves
         // go to f64 2k and 6 + 2k.
         unsafe { store_halves_6(out.as_mut_ptr() as *mut u8, c) }
+    }
+    const VEC3_ALIGN: usize = 32;
+    #[inline(always)]
+    fn store_vec3_aligned(r: [Self; 3], out: &mut [Vector3<f64>]) {
+        assert!(out.len() >= 4);
+        let p = out.as_mut_ptr() as *mut f64;
+        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
+        let [x, y, z] = [r[0].0, r[1].0, r[2].0];
+        // As `stream_vec3`, with ordinary stores: the output is cached.
+        let c = avx!([
+            _mm256_shuffle_pd::<0b0000>(x, y),
+            _mm256_shuffle_pd::<0b1010>(z, x),
+            _mm256_shuffle_pd::<0b1111>(y, z),
+        ]);
+        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 3));
+        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); store k goes to f64 4k,
+        // 32-byte aligned (start asserted). AVX per the invariant.
+        unsafe {
+            for (k, x) in s.iter().enumerate() {
+                _mm256_store_pd(p.add(4 * k), *x);
+            }
+        }
     }
     #[inline(always)]
     fn has_stream() -> bool {

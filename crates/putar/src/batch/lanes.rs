@@ -291,6 +291,13 @@ pub(crate) trait Lanes:
     fn load_mat3(m: &[Matrix3<Self::S>]) -> [Self; 9];
     /// Stores nine registers in memory order as `N` matrices.
     fn store_mat3(r: [Self; 9], out: &mut [Matrix3<Self::S>]);
+    /// The output alignment (bytes) `store_vec3_aligned` wants: 1 (none), or 32 for backends
+    /// that then write whole aligned 256-bit registers.
+    const VEC3_ALIGN: usize = 1;
+    /// As `store_vec3`; `out` starts on a `VEC3_ALIGN` boundary.
+    fn store_vec3_aligned(r: [Self; 3], out: &mut [Vector3<Self::S>]) {
+        Self::store_vec3(r, out)
+    }
     /// The output alignment (bytes) `store_mat3_aligned` wants: 16, or 32 for backends that
     /// then write whole aligned 256-bit registers.
     const MAT3_ALIGN: usize = 16;
@@ -526,6 +533,23 @@ pub(crate) fn rotate_in_place<L: Lanes>(q: Quaternion<L::S>, v: &mut [Vector3<L:
     scalar::rotate_in_place(q, c.into_remainder());
 }
 
+/// Fewer than `N` elements of `rotate_each` with the lane formulas (the bits of a whole
+/// group), through a padded copy.
+#[inline(always)]
+fn rotate_each_partial<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>], out: &mut [Vector3<L::S>]) {
+    let n = q.len().min(v.len()).min(out.len());
+    if n == 0 {
+        return;
+    }
+    assert!(n < L::N && L::N <= 8);
+    let (mut tq, mut tv) = ([q[0]; 8], [v[0]; 8]);
+    tq[..n].copy_from_slice(&q[..n]);
+    tv[..n].copy_from_slice(&v[..n]);
+    let mut to = [Vector3::ZERO; 8];
+    L::store_vec3(rotate_lanes(L::load_quat(&tq), L::load_vec3(&tv)), &mut to);
+    out[..n].copy_from_slice(&to[..n]);
+}
+
 #[inline(always)]
 pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>], out: &mut [Vector3<L::S>]) {
     #[inline(always)]
@@ -534,22 +558,60 @@ pub(crate) fn rotate_each<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>],
         v: &[Vector3<L::S>],
         out: &mut [Vector3<L::S>],
     ) {
-        let mut cq = q.chunks_exact(L::N);
-        let mut cv = v.chunks_exact(L::N);
-        let mut co = out.chunks_exact_mut(L::N);
-        for ((a, b), o) in (&mut cq).zip(&mut cv).zip(&mut co) {
-            if STREAM {
+        let n = q.len().min(v.len()).min(out.len());
+        // Whole groups from the start take the lane formulas, the rest the scalar ones (as
+        // always: the bits do not depend on the store pattern below).
+        let groups = n / L::N;
+        let (qg, qr) = q[..n].split_at(groups * L::N);
+        let (vg, vr) = v[..n].split_at(groups * L::N);
+        let (og, or) = out[..n].split_at_mut(groups * L::N);
+        if STREAM {
+            for ((a, b), o) in qg.chunks_exact(L::N).zip(vg.chunks_exact(L::N)).zip(og.chunks_exact_mut(L::N))
+            {
                 prefetch_ahead::<L, _>(a);
                 prefetch_ahead::<L, _>(b);
+                L::stream_vec3(rotate_lanes(L::load_quat(a), L::load_vec3(b)), o)
             }
-            let r = rotate_lanes(L::load_quat(a), L::load_vec3(b));
-            if STREAM {
-                L::stream_vec3(r, o)
-            } else {
-                L::store_vec3(r, o)
+        } else {
+            // The groups proper start on a `VEC3_ALIGN` boundary (whole aligned stores on
+            // AVX2); the elements before it and after the last of them take the same lane
+            // formulas through a padded group.
+            let size = core::mem::size_of::<Vector3<L::S>>();
+            let addr = og.as_ptr() as usize;
+            let a = (0..L::N).find(|k| (addr + k * size) % L::VEC3_ALIGN == 0);
+            let a = a.unwrap_or(0).min(og.len());
+            let aligned = (addr + a * size) % L::VEC3_ALIGN == 0;
+            let (qp, qg) = qg.split_at(a);
+            let (vp, vg) = vg.split_at(a);
+            let (op, og) = og.split_at_mut(a);
+            rotate_each_partial::<L>(qp, vp, op);
+            let store = |r: [L; 3], o: &mut [Vector3<L::S>]| {
+                if aligned {
+                    L::store_vec3_aligned(r, o)
+                } else {
+                    L::store_vec3(r, o)
+                }
+            };
+            let groups = og.len() / L::N;
+            let (qg, ql) = qg.split_at(groups * L::N);
+            let (vg, vl) = vg.split_at(groups * L::N);
+            let (og, ol) = og.split_at_mut(groups * L::N);
+            if groups > 0 {
+                // Group g + 1 is loaded before group g is computed and stored (as in
+                // `to_mat3`).
+                let (mut lq, mut lv) = (L::load_quat(qg), L::load_vec3(vg));
+                let (body, last) = og.split_at_mut((groups - 1) * L::N);
+                for (g, o) in body.chunks_exact_mut(L::N).enumerate() {
+                    let (cq, cv) = (lq, lv);
+                    lq = L::load_quat(&qg[(g + 1) * L::N..]);
+                    lv = L::load_vec3(&vg[(g + 1) * L::N..]);
+                    store(rotate_lanes(cq, cv), o);
+                }
+                store(rotate_lanes(lq, lv), last);
             }
+            rotate_each_partial::<L>(ql, vl, ol);
         }
-        scalar::rotate_each(cq.remainder(), cv.remainder(), co.into_remainder());
+        scalar::rotate_each(qr, vr, or);
     }
     with_stream!(L, body, (q, v), out, scalar::rotate_each)
 }

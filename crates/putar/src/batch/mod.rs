@@ -1323,4 +1323,110 @@ mod tests {
         check!(f32);
         check!(f64);
     }
+
+    /// `rotate_each` on every backend gives, bit for bit, the lane formulas (fused on AVX2,
+    /// unfused on SSE2) for the whole groups from the start and the scalar formulas for the
+    /// rest, whatever the output's alignment (the aligned head and leftover go through padded
+    /// groups, the same lane formulas), and writes nothing outside the output. Lengths around
+    /// the group sizes, every start phase of a 12- or 24-byte vector, edge inputs.
+    #[cfg(feature = "std")]
+    #[test]
+    fn rotate_each_bits_follow_the_whole_groups() {
+        macro_rules! check {
+            ($t:ty) => {{
+                type Q = crate::Quaternion<$t>;
+                type V = crate::Vector3<$t>;
+                let lanes = |q: &Q, v: &V, fma: bool| -> [$t; 3] {
+                    let ma = |a: $t, b: $t, c: $t| if fma { a.mul_add(b, c) } else { a * b + c };
+                    let (qx, qy, qz, qw) = (q.x, q.y, q.z, q.w);
+                    let (vx, vy, vz) = (v.x, v.y, v.z);
+                    let tx = ma(qy, vz, -(qz * vy)) * 2.0;
+                    let ty = ma(qz, vx, -(qx * vz)) * 2.0;
+                    let tz = ma(qx, vy, -(qy * vx)) * 2.0;
+                    let cx = ma(qy, tz, -(qz * ty));
+                    let cy = ma(qz, tx, -(qx * tz));
+                    let cz = ma(qx, ty, -(qy * tx));
+                    [ma(qw, tx, vx) + cx, ma(qw, ty, vy) + cy, ma(qw, tz, vz) + cz]
+                };
+                let same = |a: $t, b: $t| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                let mut s = 0x2545_f491_4f6c_dd1du64;
+                let mut r = move || {
+                    s ^= s << 13;
+                    s ^= s >> 7;
+                    s ^= s << 17;
+                    (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+                };
+                let edge: [$t; 8] = [
+                    0.0,
+                    -0.0,
+                    <$t>::MIN_POSITIVE / 8.0,
+                    1e30,
+                    -1e30,
+                    <$t>::NAN,
+                    <$t>::INFINITY,
+                    <$t>::NEG_INFINITY,
+                ];
+                let reference = <$t as BatchReal>::kernels(Backend::Scalar);
+                for b in Backend::ALL.into_iter().filter(|b| b.is_available()) {
+                    let n_lanes = match b {
+                        Backend::Scalar => 0,
+                        Backend::Sse2 => 16 / core::mem::size_of::<$t>(),
+                        Backend::Avx2 => 32 / core::mem::size_of::<$t>(),
+                    };
+                    let k = <$t as BatchReal>::kernels(b);
+                    for n in [0usize, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 1023, 1024] {
+                        for off in 0..9 {
+                            let q: Vec<Q> = (0..n)
+                                .map(|_| {
+                                    let v = [r(), r(), r(), r()];
+                                    let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                                    Q {
+                                        x: (v[0] / l) as $t,
+                                        y: (v[1] / l) as $t,
+                                        z: (v[2] / l) as $t,
+                                        w: (v[3] / l) as $t,
+                                    }
+                                })
+                                .collect();
+                            let v: Vec<V> = (0..n)
+                                .map(|i| {
+                                    let e = edge[(i / 11) % edge.len()];
+                                    let x = if i % 11 == 3 { e } else { (r() * 10.0) as $t };
+                                    V::new(x, (r() * 10.0) as $t, (r() * 10.0) as $t)
+                                })
+                                .collect();
+                            let fill = V::new(7.0, 7.0, 7.0);
+                            let mut buf = vec![fill; n + off + 1];
+                            (k.rotate_each)(&q, &v, &mut buf[off..off + n]);
+                            let t = if n_lanes == 0 { 0 } else { n - n % n_lanes };
+                            for i in 0..n {
+                                let want = if i < t {
+                                    lanes(&q[i], &v[i], b == Backend::Avx2)
+                                } else {
+                                    let mut w = [V::ZERO];
+                                    (reference.rotate_each)(&q[i..i + 1], &v[i..i + 1], &mut w);
+                                    [w[0].x, w[0].y, w[0].z]
+                                };
+                                let g = buf[off + i];
+                                let got = [g.x, g.y, g.z];
+                                assert!(
+                                    want.iter().zip(&got).all(|(a, b)| same(*a, *b)),
+                                    "{} {} n={n} off={off} i={i}: {want:?} vs {got:?}",
+                                    b.name(),
+                                    stringify!($t)
+                                );
+                            }
+                            assert!(
+                                buf[..off].iter().chain(&buf[off + n..]).all(|m| *m == fill),
+                                "{} wrote outside",
+                                b.name()
+                            );
+                        }
+                    }
+                }
+            }};
+        }
+        check!(f32);
+        check!(f64);
+    }
 }
