@@ -9,7 +9,10 @@ BENCH_TARGETS += bench-rust
 # 64 MiB every 16M row's copy reference is the same streaming copy (see report.rs).
 BENCH_GLIBC_TUNABLES := glibc.cpu.x86_non_temporal_threshold=0x4000000
 
+# Old results go first: the report reads every result under target/criterion, and a library
+# measured in an earlier run (or under an older benchmark name) must not stand in for this run.
 bench-rust:
+	rm -rf target/criterion
 	GLIBC_TUNABLES=$(BENCH_GLIBC_TUNABLES) $(CARGO) bench -p putar-benches --bench single --bench batch
 	GLIBC_TUNABLES=$(BENCH_GLIBC_TUNABLES) $(CARGO) run --release -p putar-benches --bin report
 

@@ -43,11 +43,30 @@ fn group<'a>(c: &'a mut Criterion, name: String, n: usize) -> BenchmarkGroup<'a,
             .measurement_time(Duration::from_millis(1000))
             .sample_size(10);
     } else {
-        g.warm_up_time(Duration::from_millis(300))
-            .measurement_time(Duration::from_millis(700))
-            .sample_size(20);
+        // One of ROUNDS_1024 rounds.
+        g.warm_up_time(Duration::from_millis(100))
+            .measurement_time(Duration::from_millis(300))
+            .sample_size(10);
     }
     g
+}
+
+/// Rounds of the 1,024-element groups: all of them (f32, then f64) are measured, then all of
+/// them again, so each library's loop is sampled at three moments minutes apart. This VM has
+/// machine-wide slow spells lasting seconds (a memset of the same 72 KB slows from 0.84 to 1.2 ns
+/// per element with them), and one measurement per library can put a whole library inside one.
+/// The report takes the fastest sample over the rounds. The 16M groups run once (their
+/// samples take long enough to straddle spells).
+const ROUNDS_1024: usize = 3;
+
+thread_local! {
+    /// The round being measured (the `@<round>` of every function id).
+    static ROUND: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// A function id in the current round: `<name>@<round>` (the report merges the rounds).
+fn rid(name: impl std::fmt::Display) -> String {
+    format!("{name}@{}", ROUND.with(|r| r.get()))
 }
 
 fn pd(q: &Quat) -> putar::DQuat {
@@ -91,7 +110,7 @@ fn copy_ref(g: &mut BenchmarkGroup<'_, WallTime>, bytes: usize) {
     let mut dst = vec![0u8; bytes];
     // Touch every page of the destination before timing (as the kernels' outputs are).
     dst.fill(2);
-    g.bench_function("copy", |b| {
+    g.bench_function(rid("copy"), |b| {
         b.iter(|| {
             dst.copy_from_slice(black_box(&src));
             black_box(&mut dst);
@@ -99,7 +118,7 @@ fn copy_ref(g: &mut BenchmarkGroup<'_, WallTime>, bytes: usize) {
     });
     let threads = rayon::current_num_threads();
     let piece = bytes.div_ceil(threads).next_multiple_of(64);
-    g.bench_function(format!("copy_{threads}threads"), |b| {
+    g.bench_function(rid(format!("copy_{threads}threads")), |b| {
         b.iter(|| {
             dst.par_chunks_mut(piece)
                 .zip(black_box(&src).par_chunks(piece))
@@ -113,7 +132,7 @@ fn copy_ref(g: &mut BenchmarkGroup<'_, WallTime>, bytes: usize) {
 macro_rules! bench_loop {
     ($g:expr, $name:expr, $out:expr, |$o:ident, $i:ident| $body:expr) => {{
         let out = &mut $out;
-        $g.bench_function($name, |b| {
+        $g.bench_function(rid($name), |b| {
             b.iter(|| {
                 for ($i, $o) in out.iter_mut().enumerate() {
                     *$o = $body;
@@ -140,11 +159,11 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
     let q0 = d.q[0];
     {
         let mut out = vec![Vec3::ZERO; n];
-        g.bench_function("putar", |b| {
+        g.bench_function(rid("putar"), |b| {
             b.iter(|| best.rotate_vectors_into(black_box(q0), &d.v, &mut out).unwrap())
         });
         if !big {
-            g.bench_function("putar_scalar", |b| {
+            g.bench_function(rid("putar_scalar"), |b| {
                 b.iter(|| scalar.rotate_vectors_into(black_box(q0), &d.v, &mut out).unwrap())
             });
         }
@@ -189,9 +208,9 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
     let mut g = group(c, format!("batch_{label}/rotate_each"), n);
     {
         let mut out = vec![Vec3::ZERO; n];
-        g.bench_function("putar", |b| b.iter(|| best.rotate_each(&d.q, &d.v, &mut out).unwrap()));
+        g.bench_function(rid("putar"), |b| b.iter(|| best.rotate_each(&d.q, &d.v, &mut out).unwrap()));
         if !big {
-            g.bench_function("putar_scalar", |b| {
+            g.bench_function(rid("putar_scalar"), |b| {
                 b.iter(|| scalar.rotate_each(&d.q, &d.v, &mut out).unwrap())
             });
         }
@@ -240,20 +259,22 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
         {
             let mut out = vec![Quat::IDENTITY; n];
             if slerp {
-                g.bench_function("putar", |b| b.iter(|| best.slerp_pairs(&d.q, &d.r, t, &mut out).unwrap()));
-                g.bench_function("putar_fast", |b| {
+                g.bench_function(rid("putar"), |b| {
+                    b.iter(|| best.slerp_pairs(&d.q, &d.r, t, &mut out).unwrap())
+                });
+                g.bench_function(rid("putar_fast"), |b| {
                     b.iter(|| best.slerp_fast_pairs(&d.q, &d.r, t, &mut out).unwrap())
                 });
             } else {
-                g.bench_function("putar", |b| b.iter(|| best.mul_pairs(&d.q, &d.r, &mut out).unwrap()));
+                g.bench_function(rid("putar"), |b| b.iter(|| best.mul_pairs(&d.q, &d.r, &mut out).unwrap()));
             }
             if !big {
                 if slerp {
-                    g.bench_function("putar_scalar", |b| {
+                    g.bench_function(rid("putar_scalar"), |b| {
                         b.iter(|| scalar.slerp_pairs(&d.q, &d.r, t, &mut out).unwrap())
                     });
                 } else {
-                    g.bench_function("putar_scalar", |b| {
+                    g.bench_function(rid("putar_scalar"), |b| {
                         b.iter(|| scalar.mul_pairs(&d.q, &d.r, &mut out).unwrap())
                     });
                 }
@@ -320,9 +341,11 @@ fn bench_size(c: &mut Criterion, n: usize, label: &str) {
     let mut g = group(c, format!("batch_{label}/to_mat3"), n);
     {
         let mut out = vec![Mat3::ZERO; n];
-        g.bench_function("putar", |b| b.iter(|| best.quats_to_mat3(&d.q, &mut out).unwrap()));
+        g.bench_function(rid("putar"), |b| b.iter(|| best.quats_to_mat3(&d.q, &mut out).unwrap()));
         if !big {
-            g.bench_function("putar_scalar", |b| b.iter(|| scalar.quats_to_mat3(&d.q, &mut out).unwrap()));
+            g.bench_function(rid("putar_scalar"), |b| {
+                b.iter(|| scalar.quats_to_mat3(&d.q, &mut out).unwrap())
+            });
         }
     }
     {
@@ -392,10 +415,10 @@ fn bench_f64(c: &mut Criterion) {
     let q0 = q[0];
     {
         let mut out = vec![DVec3::ZERO; n];
-        g.bench_function("putar", |b| {
+        g.bench_function(rid("putar"), |b| {
             b.iter(|| best.rotate_vectors_into(black_box(q0), &v, &mut out).unwrap())
         });
-        g.bench_function("putar_scalar", |b| {
+        g.bench_function(rid("putar_scalar"), |b| {
             b.iter(|| scalar.rotate_vectors_into(black_box(q0), &v, &mut out).unwrap())
         });
     }
@@ -436,8 +459,8 @@ fn bench_f64(c: &mut Criterion) {
     let mut g = group(c, "batch_f64_1024/rotate_each".into(), n);
     {
         let mut out = vec![DVec3::ZERO; n];
-        g.bench_function("putar", |b| b.iter(|| best.rotate_each(&q, &v, &mut out).unwrap()));
-        g.bench_function("putar_scalar", |b| b.iter(|| scalar.rotate_each(&q, &v, &mut out).unwrap()));
+        g.bench_function(rid("putar"), |b| b.iter(|| best.rotate_each(&q, &v, &mut out).unwrap()));
+        g.bench_function(rid("putar_scalar"), |b| b.iter(|| scalar.rotate_each(&q, &v, &mut out).unwrap()));
     }
     {
         let qq: Vec<glam::DQuat> = q.iter().map(|q| conv::glam_dq(*q)).collect();
@@ -479,16 +502,18 @@ fn bench_f64(c: &mut Criterion) {
         {
             let mut out = vec![DQuat::IDENTITY; n];
             if slerp {
-                g.bench_function("putar", |b| b.iter(|| best.slerp_pairs(&q, &r, t, &mut out).unwrap()));
-                g.bench_function("putar_fast", |b| {
+                g.bench_function(rid("putar"), |b| b.iter(|| best.slerp_pairs(&q, &r, t, &mut out).unwrap()));
+                g.bench_function(rid("putar_fast"), |b| {
                     b.iter(|| best.slerp_fast_pairs(&q, &r, t, &mut out).unwrap())
                 });
-                g.bench_function("putar_scalar", |b| {
+                g.bench_function(rid("putar_scalar"), |b| {
                     b.iter(|| scalar.slerp_pairs(&q, &r, t, &mut out).unwrap())
                 });
             } else {
-                g.bench_function("putar", |b| b.iter(|| best.mul_pairs(&q, &r, &mut out).unwrap()));
-                g.bench_function("putar_scalar", |b| b.iter(|| scalar.mul_pairs(&q, &r, &mut out).unwrap()));
+                g.bench_function(rid("putar"), |b| b.iter(|| best.mul_pairs(&q, &r, &mut out).unwrap()));
+                g.bench_function(rid("putar_scalar"), |b| {
+                    b.iter(|| scalar.mul_pairs(&q, &r, &mut out).unwrap())
+                });
             }
         }
         {
@@ -548,8 +573,8 @@ fn bench_f64(c: &mut Criterion) {
     let mut g = group(c, "batch_f64_1024/to_mat3".into(), n);
     {
         let mut out = vec![DMat3::ZERO; n];
-        g.bench_function("putar", |b| b.iter(|| best.quats_to_mat3(&q, &mut out).unwrap()));
-        g.bench_function("putar_scalar", |b| b.iter(|| scalar.quats_to_mat3(&q, &mut out).unwrap()));
+        g.bench_function(rid("putar"), |b| b.iter(|| best.quats_to_mat3(&q, &mut out).unwrap()));
+        g.bench_function(rid("putar_scalar"), |b| b.iter(|| scalar.quats_to_mat3(&q, &mut out).unwrap()));
     }
     {
         let qq: Vec<glam::DQuat> = q.iter().map(|q| conv::glam_dq(*q)).collect();
@@ -582,8 +607,12 @@ fn bench_f64(c: &mut Criterion) {
 
 fn main() {
     let mut c = Criterion::default().configure_from_args();
-    bench_size(&mut c, 1024, "1024");
-    bench_f64(&mut c);
+    for round in 0..ROUNDS_1024 {
+        ROUND.with(|r| r.set(round));
+        bench_size(&mut c, 1024, "1024");
+        bench_f64(&mut c);
+    }
+    ROUND.with(|r| r.set(0));
     bench_size(&mut c, 1 << 24, "16M");
     c.final_summary();
 }

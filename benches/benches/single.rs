@@ -8,7 +8,7 @@
 //! ultraviolet: roll-pitch-yaw planes); the conversion cost does not depend on the order.
 
 use criterion::measurement::WallTime;
-use criterion::{BenchmarkGroup, Criterion};
+use criterion::{Bencher, BenchmarkGroup, Criterion};
 // `std::hint::black_box`, not criterion 0.5's `black_box`: without criterion's nightly-only
 // `real_blackbox` feature that one is a `read_volatile` of the value, which reloads every result
 // with one load per field: one for glam's `__m128`-backed `Quat`, four for the `[f32; 4]`-shaped
@@ -21,18 +21,50 @@ use std::time::Duration;
 
 const N: usize = 4096;
 
-/// One iteration runs the operation on all N inputs (each input and result black-boxed with
-/// `std::hint::black_box`, so nothing is hoisted or vectorized across elements); the report
-/// divides by N.
-fn run<I, O>(g: &mut BenchmarkGroup<'_, WallTime>, lib: &str, inputs: Vec<I>, f: impl Fn(&I) -> O) {
-    assert_eq!(inputs.len(), N);
-    g.bench_function(lib, |b| {
-        b.iter(|| {
-            for x in &inputs {
-                black_box(f(black_box(x)));
+/// Measurement rounds per library: each group measures every library once per round, round
+/// after round, so each library is sampled at three moments spread over the group's time. This
+/// VM has machine-wide slow spells that last seconds (the same binary measured 11.4 and 16.8 ns
+/// for one row in two runs minutes apart); one long measurement per library puts a whole library
+/// inside or outside a spell. The report takes the fastest sample over the rounds.
+const ROUNDS: usize = 3;
+
+/// The routine criterion calls for one library: its own loop over its own inputs.
+type Routine = Box<dyn FnMut(&mut Bencher<'_, WallTime>)>;
+
+/// A benchmark group whose libraries are measured in interleaved rounds (see [`ROUNDS`]):
+/// [`run`] registers a library, [`Rounds::finish`] measures them all.
+struct Rounds<'a> {
+    group: BenchmarkGroup<'a, WallTime>,
+    routines: Vec<(String, Routine)>,
+}
+
+impl Rounds<'_> {
+    /// Round r measures every library in registration order as function `<library>@<r>`.
+    fn finish(mut self) {
+        for round in 0..ROUNDS {
+            for (lib, routine) in &mut self.routines {
+                self.group.bench_function(format!("{lib}@{round}"), |b| routine(b));
             }
-        })
-    });
+        }
+        self.group.finish();
+    }
+}
+
+/// Registers one library: an iteration runs the operation on all N inputs (each input and
+/// result black-boxed with `std::hint::black_box`, so nothing is hoisted or vectorized across
+/// elements); the report divides by N.
+fn run<I: 'static, O>(g: &mut Rounds<'_>, lib: &str, inputs: Vec<I>, f: impl Fn(&I) -> O + 'static) {
+    assert_eq!(inputs.len(), N);
+    g.routines.push((
+        lib.to_string(),
+        Box::new(move |b: &mut Bencher<'_, WallTime>| {
+            b.iter(|| {
+                for x in &inputs {
+                    black_box(f(black_box(x)));
+                }
+            })
+        }),
+    ));
 }
 
 /// The shared inputs, in f64; each library gets them converted to its types.
@@ -64,13 +96,13 @@ fn data() -> Data {
     Data { q, r, v, u, w, t, ang, euler, m, nonunit }
 }
 
-/// A group with the short settings that keep `make bench` within its budget.
-fn group(c: &mut Criterion, name: String) -> BenchmarkGroup<'_, WallTime> {
+/// A group with the short settings that keep `make bench` within its budget: per library and
+/// round 0.1 s warm-up and 0.4 s of measurement (1.5 s per library in all, in three pieces).
+fn group(c: &mut Criterion, name: String) -> Rounds<'_> {
     let mut g = c.benchmark_group(name);
     g.throughput(criterion::Throughput::Elements(N as u64));
-    // 1.2 s per library: the 2–5 ns rows swung ±20–50% between runs at 0.7 s on this shared host.
-    g.warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_millis(1200)).sample_size(20);
-    g
+    g.warm_up_time(Duration::from_millis(100)).measurement_time(Duration::from_millis(400)).sample_size(10);
+    Rounds { group: g, routines: Vec::new() }
 }
 
 fn map<A: Copy, B>(a: &[A], f: impl Fn(A) -> B) -> Vec<B> {
@@ -91,7 +123,7 @@ macro_rules! body {
             use cgmath::{InnerSpace, Rotation, Rotation3};
             use ultraviolet::Slerp;
             let d = data();
-            fn g<'a>(c: &'a mut Criterion, op: &str) -> BenchmarkGroup<'a, WallTime> {
+            fn g<'a>(c: &'a mut Criterion, op: &str) -> Rounds<'a> {
                 group(c, format!("single_{}/{}", $prec, op))
             }
 

@@ -9,17 +9,36 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// One criterion result: median time of one iteration, and elements per iteration.
+/// One criterion result: the time of one iteration in the fastest of criterion's samples (each
+/// sample is the mean of many iterations), and elements per iteration.
+///
+/// The fastest sample, not criterion's median: this VM has machine-wide slow spells of seconds
+/// (a memset of the same bytes slows from 0.84 to 1.2 ns per element with them), and criterion
+/// measures one library after another, so a median compares libraries measured in different
+/// spells; interference only ever adds time, and the fastest sample is the one least touched
+/// by it, for every library alike.
 #[derive(Clone, Copy, Debug)]
 struct Sample {
-    median_ns: f64,
+    fastest_ns: f64,
     elements: f64,
 }
 
 impl Sample {
     fn per_element(self) -> f64 {
-        self.median_ns / self.elements
+        self.fastest_ns / self.elements
     }
+}
+
+/// The per-iteration time of the fastest sample in criterion's sample.json.
+fn fastest_iteration_ns(sample: &serde_json::Value) -> Option<f64> {
+    let iters = sample["iters"].as_array()?;
+    let times = sample["times"].as_array()?;
+    iters
+        .iter()
+        .zip(times)
+        .filter_map(|(i, t)| Some(t.as_f64()? / i.as_f64()?))
+        .filter(|t| t.is_finite() && *t > 0.0)
+        .min_by(|a, b| a.total_cmp(b))
 }
 
 type Results = BTreeMap<String, BTreeMap<String, Sample>>;
@@ -32,16 +51,21 @@ fn collect(dir: &Path, out: &mut Results) {
             continue;
         }
         let new = p.join("new");
-        let (bj, ej) = (new.join("benchmark.json"), new.join("estimates.json"));
-        if bj.is_file() && ej.is_file() {
-            if let (Ok(b), Ok(est)) = (fs::read_to_string(&bj), fs::read_to_string(&ej)) {
+        let (bj, sj) = (new.join("benchmark.json"), new.join("sample.json"));
+        if bj.is_file() && sj.is_file() {
+            if let (Ok(b), Ok(samples)) = (fs::read_to_string(&bj), fs::read_to_string(&sj)) {
                 let b: serde_json::Value = serde_json::from_str(&b).expect("benchmark.json is JSON");
-                let est: serde_json::Value = serde_json::from_str(&est).expect("estimates.json is JSON");
+                let samples: serde_json::Value = serde_json::from_str(&samples).expect("sample.json is JSON");
                 let group = b["group_id"].as_str().unwrap_or_default().to_string();
-                let func = b["function_id"].as_str().unwrap_or_default().to_string();
+                // `<library>@<round>`: the single-operation groups measure each library in
+                // interleaved rounds; a library's time is its fastest sample in any round.
+                let id = b["function_id"].as_str().unwrap_or_default();
+                let func = id.split_once('@').map_or(id, |(lib, _round)| lib).to_string();
                 let elements = b["throughput"]["Elements"].as_f64().unwrap_or(1.0);
-                let median_ns = est["median"]["point_estimate"].as_f64().expect("median estimate");
-                out.entry(group).or_default().insert(func, Sample { median_ns, elements });
+                let fastest_ns = fastest_iteration_ns(&samples).expect("sample.json has iters and times");
+                let entry =
+                    out.entry(group).or_default().entry(func).or_insert(Sample { fastest_ns, elements });
+                entry.fastest_ns = entry.fastest_ns.min(fastest_ns);
             }
         } else {
             collect(&p, out);
@@ -156,9 +180,14 @@ fn main() {
         writeln!(md, "- putar batch backend chosen at run time: `{}`", putar::batch::Backend::best().name());
     let _ = writeln!(
         md,
-        "- Settings: criterion median of 20 samples (10 for 16M arrays), 0.3 s warm-up, 1.2 s measurement \
-         for single operations, 0.7 s for batch kernels (1 s for 16M). The machine is a shared 2-core VM, so single numbers are noisy (±20% run to run \
-         is common); compare the ratios, which come from the same run.\n"
+        "- Settings: each time is the fastest of criterion's samples (each sample the mean of many \
+         iterations). Single operations: every library measured in 3 interleaved rounds (library after \
+         library, then again), each 0.1 s warm-up and 0.4 s measurement in 10 samples. Batch kernels: 20 \
+         samples in 0.7 s (10 in 1 s for 16M) after 0.3 s warm-up. The machine is a shared 2-core VM with \
+         machine-wide slow spells lasting seconds, and criterion measures one library after another: the \
+         rounds spread each library over the group's time and the fastest sample is the one least touched \
+         by interference, for every library alike (criterion's own medians are in target/criterion). \
+         Compare the ratios, which come from the same run.\n"
     );
     let _ = writeln!(
         md,
@@ -461,6 +490,12 @@ fn row_note(op: &str, peer: &str) -> Option<&'static str> {
             "putar's `from_to_rotation` takes vectors of any length (it normalises: two square roots and a \
              division); glam's and ultraviolet's require unit vectors. The like-for-like row is \
              `from_unit_vectors`",
+        ),
+        ("inverse", "glam") => Some(
+            "glam's `inverse` is the conjugate (unit quaternions only), so glam is timed with conjugate / \
+             length², which overflows or divides by zero for |q| below ~1e-19 or above ~1e19 (f32); putar's \
+             inverse is the same conjugate and division behind a range check (one predicted branch) that \
+             rescales out there",
         ),
         ("nlerp", "nalgebra") => {
             Some("nalgebra's nlerp does not turn to the shorter arc when the dot product is negative; putar's does")
