@@ -147,41 +147,72 @@ macro_rules! whole_of_halves {
     }};
 }
 
-/// A 256-bit register type with its streaming store (`vmovntps` / `vmovntpd`).
-trait StreamWhole: Copy {
+/// A 256-bit register type with its two aligned whole-register stores: streaming
+/// (`vmovntps` / `vmovntpd`, past the cache) and ordinary (`vmovaps` / `vmovapd`).
+trait WholeStore: Copy {
     type Elem;
     /// # Safety
     /// 32 bytes at `p` writable and 32-byte aligned; AVX (module invariant).
     unsafe fn stream_to(self, p: *mut Self::Elem);
+    /// # Safety
+    /// As [`WholeStore::stream_to`].
+    unsafe fn store_to(self, p: *mut Self::Elem);
 }
-impl StreamWhole for __m256 {
+impl WholeStore for __m256 {
     type Elem = f32;
     #[inline(always)]
     unsafe fn stream_to(self, p: *mut f32) {
         // SAFETY: the caller's contract.
         unsafe { _mm256_stream_ps(p, self) }
     }
+    #[inline(always)]
+    unsafe fn store_to(self, p: *mut f32) {
+        // SAFETY: the caller's contract.
+        unsafe { _mm256_store_ps(p, self) }
+    }
 }
-impl StreamWhole for __m256d {
+impl WholeStore for __m256d {
     type Elem = f64;
     #[inline(always)]
     unsafe fn stream_to(self, p: *mut f64) {
         // SAFETY: the caller's contract.
         unsafe { _mm256_stream_pd(p, self) }
     }
+    #[inline(always)]
+    unsafe fn store_to(self, p: *mut f64) {
+        // SAFETY: the caller's contract.
+        unsafe { _mm256_store_pd(p, self) }
+    }
 }
 
-/// Streams the registers to consecutive 32-byte blocks from `p`.
+/// Writes the registers to consecutive 32-byte blocks from `p`, streamed past the cache
+/// (`STREAM`) or stored into it.
 ///
 /// # Safety
 /// 32·N bytes at `p` writable and `p` 32-byte aligned; AVX (module invariant).
 #[inline(always)]
-unsafe fn stream_whole<R: StreamWhole, const N: usize>(p: *mut R::Elem, s: [R; N]) {
+unsafe fn write_whole<const STREAM: bool, R: WholeStore, const N: usize>(p: *mut R::Elem, s: [R; N]) {
     let step = 32 / core::mem::size_of::<R::Elem>();
     for (k, x) in s.iter().enumerate() {
         // SAFETY: block k lies inside the caller's 32·N bytes and stays 32-byte aligned.
-        unsafe { x.stream_to(p.add(step * k)) }
+        unsafe {
+            if STREAM {
+                x.stream_to(p.add(step * k))
+            } else {
+                x.store_to(p.add(step * k))
+            }
+        }
     }
+}
+
+/// The start of `out` as a pointer for whole aligned stores, after checking that `out` holds
+/// at least `n` elements and starts on a 32-byte boundary.
+#[inline(always)]
+fn aligned_start<E, S>(out: &mut [E], n: usize) -> *mut S {
+    assert!(out.len() >= n);
+    let p = out.as_mut_ptr() as *mut S;
+    assert!(p as usize % 32 == 0, "whole aligned stores need a 32-byte aligned start");
+    p
 }
 
 /// 4×4 transpose within each 128-bit half (its own inverse).
@@ -325,19 +356,10 @@ impl Lanes for F32x8 {
     const VEC3_ALIGN: usize = 32;
     #[inline(always)]
     fn store_vec3_aligned(r: [Self; 3], out: &mut [Vector3<f32>]) {
-        assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
-        let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
-        // As `stream_vec3`, with ordinary stores: the output is cached.
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [a, b, c], 3));
-        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); store k goes to f32 8k,
-        // 32-byte aligned (start asserted). AVX per the invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_store_ps(p.add(8 * k), *x);
-            }
-        }
+        let p = aligned_start(out, 8);
+        // SAFETY: 24 f32 (8 vectors, asserted) in bounds of the exclusive slice; every store
+        // 32-byte aligned (start asserted, offsets multiples of 8 f32). AVX per the invariant.
+        unsafe { write_whole::<false, _, 3>(p, vec3_wholes_f32(r)) }
     }
     #[inline(always)]
     fn has_stream() -> bool {
@@ -346,45 +368,27 @@ impl Lanes for F32x8 {
     const STREAM_ALIGN: usize = 32;
     #[inline(always)]
     fn stream_vec3(r: [Self; 3], out: &mut [Vector3<f32>]) {
-        assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
-        // Halves go to f32 0 (a.lo), 4 (b.lo), 8 (c.lo), 12 (a.hi), 16 (b.hi), 20 (c.hi):
-        // paired into whole 32-byte stores, which fill the write-combining buffers in half the
-        // stores of 16-byte ones.
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [a, b, c], 3));
-        // SAFETY: 24 f32 in bounds of the exclusive slice (asserted); every store goes to a
-        // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
-        // invariant.
-        unsafe { stream_whole(p, s) }
+        let p = aligned_start(out, 8);
+        // SAFETY: as in `store_vec3_aligned`.
+        unsafe { write_whole::<true, _, 3>(p, vec3_wholes_f32(r)) }
     }
     #[inline(always)]
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f32>]) {
-        assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let p = aligned_start(out, 8);
         let [r0, r1, r2, r3] = transpose4(r[0].0, r[1].0, r[2].0, r[3].0);
         // Row k holds quaternion k (low half) and k + 4 (high half): pair the halves of
         // neighbouring rows into whole 32-byte stores of quaternions 2j, 2j + 1.
         let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, [r0, r1, r2, r3], 4));
         // SAFETY: 32 f32 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
-        unsafe { stream_whole(p, s) }
+        unsafe { write_whole::<true, _, 4>(p, s) }
     }
     #[inline(always)]
     fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f32>]) {
-        assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
-        // Chunk h's low half goes to f32 4h, its high half to 36 + 4h: paired into whole
-        // 32-byte stores (f32 8j..8j+8), the middle one straddling the two halves.
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, c, 9));
-        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); every store goes to a
-        // 32-byte aligned address (start asserted, offsets multiples of 8 f32). AVX per the
-        // invariant.
-        unsafe { stream_whole(p, s) }
+        let p = aligned_start(out, 8);
+        // SAFETY: 72 f32 (8 matrices, asserted) in bounds of the exclusive slice; every store
+        // 32-byte aligned (start asserted, offsets multiples of 8 f32). AVX per the invariant.
+        unsafe { write_whole::<true, _, 9>(p, mat3_wholes_f32(r)) }
     }
     #[inline(always)]
     fn prefetch<E>(p: *const E) {
@@ -548,20 +552,28 @@ impl Lanes for F32x8 {
     const MAT3_ALIGN: usize = 32;
     #[inline(always)]
     fn store_mat3_aligned(r: [Self; 9], out: &mut [Matrix3<f32>]) {
-        assert!(out.len() >= 8);
-        let p = out.as_mut_ptr() as *mut f32;
-        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
-        let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
-        // As `stream_mat3`, with ordinary stores: the output is cached.
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_ps, c, 9));
-        // SAFETY: 72 f32 in bounds of the exclusive slice (asserted); store k goes to f32 8k,
-        // 32-byte aligned (start asserted). AVX per the invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_store_ps(p.add(8 * k), *x);
-            }
-        }
+        let p = aligned_start(out, 8);
+        // SAFETY: as in `stream_mat3`.
+        unsafe { write_whole::<false, _, 9>(p, mat3_wholes_f32(r)) }
     }
+}
+
+/// Eight vectors (f32, structure of arrays) as the three whole 32-byte blocks of their memory
+/// order: `store_vec3`'s halves (f32 0 a.lo, 4 b.lo, 8 c.lo, 12 a.hi, 16 b.hi, 20 c.hi) paired,
+/// which fill a cache line or write-combining buffer in half the stores of 16-byte ones.
+#[inline(always)]
+fn vec3_wholes_f32(r: [F32x8; 3]) -> [__m256; 3] {
+    let [a, b, c] = avx!(interleave3_body!(_mm256_shuffle_ps, r[0].0, r[1].0, r[2].0));
+    avx!(whole_of_halves!(_mm256_permute2f128_ps, [a, b, c], 3))
+}
+
+/// Eight matrices (f32) as the nine whole 32-byte blocks of their memory order: chunk h's low
+/// half goes to f32 4h, its high half to 36 + 4h, paired (f32 8j..8j+8), the middle block
+/// straddling the two halves.
+#[inline(always)]
+fn mat3_wholes_f32(r: [F32x8; 9]) -> [__m256; 9] {
+    let c = avx!(mat3_chunks_body!(_mm256_shuffle_ps, each!(k in [0, 1, 2, 3, 4, 5, 6, 7, 8] => r[k].0)));
+    avx!(whole_of_halves!(_mm256_permute2f128_ps, c, 9))
 }
 
 impl Lanes for F64x4 {
@@ -681,24 +693,10 @@ impl Lanes for F64x4 {
     const VEC3_ALIGN: usize = 32;
     #[inline(always)]
     fn store_vec3_aligned(r: [Self; 3], out: &mut [Vector3<f64>]) {
-        assert!(out.len() >= 4);
-        let p = out.as_mut_ptr() as *mut f64;
-        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
-        let [x, y, z] = [r[0].0, r[1].0, r[2].0];
-        // As `stream_vec3`, with ordinary stores: the output is cached.
-        let c = avx!([
-            _mm256_shuffle_pd::<0b0000>(x, y),
-            _mm256_shuffle_pd::<0b1010>(z, x),
-            _mm256_shuffle_pd::<0b1111>(y, z),
-        ]);
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 3));
-        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); store k goes to f64 4k,
-        // 32-byte aligned (start asserted). AVX per the invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_store_pd(p.add(4 * k), *x);
-            }
-        }
+        let p = aligned_start(out, 4);
+        // SAFETY: 12 f64 (4 vectors, asserted) in bounds of the exclusive slice; every store
+        // 32-byte aligned (start asserted, offsets multiples of 4 f64). AVX per the invariant.
+        unsafe { write_whole::<false, _, 3>(p, vec3_wholes_f64(r)) }
     }
     #[inline(always)]
     fn has_stream() -> bool {
@@ -707,28 +705,13 @@ impl Lanes for F64x4 {
     const STREAM_ALIGN: usize = 32;
     #[inline(always)]
     fn stream_vec3(r: [Self; 3], out: &mut [Vector3<f64>]) {
-        assert!(out.len() >= 4);
-        let p = out.as_mut_ptr() as *mut f64;
-        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let [x, y, z] = [r[0].0, r[1].0, r[2].0];
-        // The halves of store_vec3's registers (low to f64 2k, high to 6 + 2k), paired into
-        // whole 32-byte stores: f64 0..4 = c0.lo c1.lo, 4..8 = c2.lo c0.hi, 8..12 = c1.hi c2.hi.
-        let c = avx!([
-            _mm256_shuffle_pd::<0b0000>(x, y),
-            _mm256_shuffle_pd::<0b1010>(z, x),
-            _mm256_shuffle_pd::<0b1111>(y, z),
-        ]);
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 3));
-        // SAFETY: 12 f64 in bounds of the exclusive slice (asserted); every store goes to a
-        // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
-        // invariant.
-        unsafe { stream_whole(p, s) }
+        let p = aligned_start(out, 4);
+        // SAFETY: as in `store_vec3_aligned`.
+        unsafe { write_whole::<true, _, 3>(p, vec3_wholes_f64(r)) }
     }
     #[inline(always)]
     fn stream_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
-        assert!(out.len() >= 4);
-        let p = out.as_mut_ptr() as *mut f64;
-        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
+        let p = aligned_start(out, 4);
         let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
         // store_quat's unpacks hold quaternion k's (x, y) and (z, w) in the low halves of
         // c0, c1 (k = 0) and high halves (k = 2), c2, c3 for k = 1, 3: pair them whole.
@@ -741,7 +724,7 @@ impl Lanes for F64x4 {
         let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 4));
         // SAFETY: 16 f64 in bounds (asserted), each store 32-byte aligned. AVX per the
         // invariant.
-        unsafe { stream_whole(p, s) }
+        unsafe { write_whole::<true, _, 4>(p, s) }
     }
     #[inline(always)]
     fn load_quat(q: &[Quaternion<f64>]) -> [Self; 4] {
@@ -778,18 +761,10 @@ impl Lanes for F64x4 {
     }
     #[inline(always)]
     fn stream_mat3(r: [Self; 9], out: &mut [Matrix3<f64>]) {
-        assert!(out.len() >= 4);
-        let p = out.as_mut_ptr() as *mut f64;
-        assert!(p as usize % 32 == 0, "streaming stores need a 32-byte aligned start");
-        let c = mat3_pairs_f64(r);
-        // Pair h's low half goes to f64 2h, its high half to 18 + 2h (as in store_mat3):
-        // paired into whole 32-byte stores (f64 4j..4j+4), the middle one straddling the
-        // two halves.
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 9));
-        // SAFETY: 36 f64 in bounds of the exclusive slice (asserted); every store goes to a
-        // 32-byte aligned address (start asserted, offsets multiples of 4 f64). AVX per the
-        // invariant.
-        unsafe { stream_whole(p, s) }
+        let p = aligned_start(out, 4);
+        // SAFETY: 36 f64 (4 matrices, asserted) in bounds of the exclusive slice; every store
+        // 32-byte aligned (start asserted, offsets multiples of 4 f64). AVX per the invariant.
+        unsafe { write_whole::<true, _, 9>(p, mat3_wholes_f64(r)) }
     }
     #[inline(always)]
     fn load_mat3(m: &[Matrix3<f64>]) -> [Self; 9] {
@@ -808,19 +783,32 @@ impl Lanes for F64x4 {
     const MAT3_ALIGN: usize = 32;
     #[inline(always)]
     fn store_mat3_aligned(r: [Self; 9], out: &mut [Matrix3<f64>]) {
-        assert!(out.len() >= 4);
-        let p = out.as_mut_ptr() as *mut f64;
-        assert!(p as usize % 32 == 0, "aligned stores need a 32-byte aligned start");
-        // As `stream_mat3`, with ordinary stores: the output is cached.
-        let s = avx!(whole_of_halves!(_mm256_permute2f128_pd, mat3_pairs_f64(r), 9));
-        // SAFETY: 36 f64 in bounds of the exclusive slice (asserted); store k goes to f64 4k,
-        // 32-byte aligned (start asserted). AVX per the invariant.
-        unsafe {
-            for (k, x) in s.iter().enumerate() {
-                _mm256_store_pd(p.add(4 * k), *x);
-            }
-        }
+        let p = aligned_start(out, 4);
+        // SAFETY: as in `stream_mat3`.
+        unsafe { write_whole::<false, _, 9>(p, mat3_wholes_f64(r)) }
     }
+}
+
+/// Four vectors (f64, structure of arrays) as the three whole 32-byte blocks of their memory
+/// order: `store_vec3`'s halves (low to f64 2k, high to 6 + 2k) paired, f64 0..4 = c0.lo c1.lo,
+/// 4..8 = c2.lo c0.hi, 8..12 = c1.hi c2.hi.
+#[inline(always)]
+fn vec3_wholes_f64(r: [F64x4; 3]) -> [__m256d; 3] {
+    let [x, y, z] = [r[0].0, r[1].0, r[2].0];
+    let c = avx!([
+        _mm256_shuffle_pd::<0b0000>(x, y),
+        _mm256_shuffle_pd::<0b1010>(z, x),
+        _mm256_shuffle_pd::<0b1111>(y, z),
+    ]);
+    avx!(whole_of_halves!(_mm256_permute2f128_pd, c, 3))
+}
+
+/// Four matrices (f64) as the nine whole 32-byte blocks of their memory order: pair h's low
+/// half goes to f64 2h, its high half to 18 + 2h (as in `store_mat3`), paired (f64 4j..4j+4),
+/// the middle block straddling the two halves.
+#[inline(always)]
+fn mat3_wholes_f64(r: [F64x4; 9]) -> [__m256d; 9] {
+    avx!(whole_of_halves!(_mm256_permute2f128_pd, mat3_pairs_f64(r), 9))
 }
 
 /// Nine registers of 4 matrices in memory order (f64) as the pairs of `store_mat3`: low
