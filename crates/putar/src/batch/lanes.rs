@@ -816,13 +816,20 @@ fn splat_all<L: Lanes, const N: usize>(c: [f64; N]) -> [L; N] {
     r
 }
 
-/// The weight of `Quaternion::slerp_fast` (interp.rs), lane by lane, with its coefficients.
+/// The weight of `Quaternion::slerp_fast` (interp.rs `fast_weight`, t·Q(t²H)), lane by lane,
+/// fused and expanded in powers of H = θ²: (t + t³q₁H) + H²(t⁵q₂ + t⁷q₃H). The tᵏqᵢ do not
+/// depend on the dot products (hoisted out of the loop when t is one scalar), so two steps
+/// follow H instead of four (1,024 pairs at one t: f64 4.71 → 4.47 ns, f32 2.14 → 1.98–2.16).
+/// The scalar form keeps Estrin's form in z = t²H, which measured faster there (f64 12.0 vs
+/// 13.3 ns): without FMA the expansion costs more operations than it takes off the chain.
 #[inline(always)]
-fn fast_weight<L: Lanes>(t: L, theta2: L) -> L {
+fn fast_weight<L: Lanes>(t: L, theta2: L, theta4: L) -> L {
     let q = splat_all::<L, 3>(crate::interp::FAST_Q);
-    let z = t * t * theta2;
-    let z2 = z * z;
-    t * z2.mul_add(z.mul_add(q[2], q[1]), z.mul_add(q[0], L::splat(L::S::ONE)))
+    let u = t * t;
+    let t3 = t * u;
+    let t5 = t3 * u;
+    let t7 = t5 * u;
+    theta4.mul_add((t7 * q[2]).mul_add(theta2, t5 * q[1]), (t3 * q[0]).mul_add(theta2, t))
 }
 
 /// The weights of `Quaternion::slerp_fast` per lane from the dot products `d`: a's, b's with
@@ -835,8 +842,9 @@ fn slerp_fast_weights<L: Lanes>(d: L, t: L) -> (L, L, L) {
     let x2 = x * x;
     let x4 = x2 * x2;
     let theta2 = x4.mul_add(x.mul_add(h[5], h[4]), x2.mul_add(x.mul_add(h[3], h[2]), x.mul_add(h[1], h[0])));
-    let wa = fast_weight(one - t, theta2);
-    let wb = fast_weight(t, theta2);
+    let theta4 = theta2 * theta2;
+    let wa = fast_weight(one - t, theta2, theta4);
+    let wb = fast_weight(t, theta2, theta4);
     // copysign(weight, d)
     let wbs = wb.abs().or(d.and(L::sign_bit()));
     let n2 = wa.mul_add(wa, wb.mul_add(wb, (wa * wb) * (x + x)));
