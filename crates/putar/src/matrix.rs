@@ -33,6 +33,8 @@ impl<T: Real> Quaternion<T> {
                 Vector3::new(m[6], m[7], m[8]),
             );
         }
+        // f64 stays scalar: the compiler pairs it into SSE2 already (~47 instructions a call,
+        // which two hand-written SSE2 pairings matched at best and measured 4% and 20% slower).
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);
         let (x2, y2, z2) = (x + x, y + y, z + z);
         let (xx, yy, zz) = (x * x2, y * y2, z * z2);

@@ -2045,8 +2045,9 @@ pub(crate) mod trig {
 /// so every form gives the same bits. A separate block from `trig` (the f32 kernels' reduction
 /// by π and 7e-14 polynomials stay as they are). The single-angle constructors
 /// (`from_axis_angle`, `from_rotation_x/y/z`, …) keep the library's `sin_cos`: one argument
-/// per call measured no faster than glibc's (criterion 0.99–1.23× of it) and glibc's is the
-/// more accurate (0.52 ulp).
+/// per call measured no faster than glibc's (criterion 0.99–1.23× of it; f64
+/// `from_axis_angle` with sine and cosine in the two lanes 13.6 ns against glibc's 12.5, the
+/// scalar form 13.3, same process, best of 30) and glibc's is the more accurate (0.52 ulp).
 pub(crate) mod trig64 {
     /// Beyond this |x| (and for NaN or ±∞) callers use the library's sine and cosine: below
     /// it |k| < 2^20, where the reduction's products are exact.
