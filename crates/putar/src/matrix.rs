@@ -33,13 +33,16 @@ impl<T: Real> Quaternion<T> {
                 Vector3::new(m[6], m[7], m[8]),
             );
         }
-        // f64 stays scalar: the compiler pairs it into SSE2 already (~47 instructions a call,
-        // which two hand-written SSE2 pairings matched at best and measured 4% and 20% slower).
+        // f64: the doubled component times the other (x2·y, not x·y2: the same value unless
+        // 2x or 2y overflows, |x| or |y| > 2^1023, where the matrix has infinite entries
+        // anyway). The compiler pairs this grouping into a faster SSE2 sequence: 2.64 ns
+        // against 2.81 per call, same bench binary, three runs; two hand-written SSE2 forms
+        // measured 2.92 and 3.4.
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);
         let (x2, y2, z2) = (x + x, y + y, z + z);
-        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
-        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let (xx, xy, xz) = (x2 * x, x2 * y, x2 * z);
+        let (yy, yz, zz) = (y2 * y, y2 * z, z2 * z);
+        let (wy, wz, wx) = (y2 * w, z2 * w, x2 * w);
         // Diagonal as (1 − a) − b, not 1 − (a + b): same two roundings, but more accurate
         // (f32 max entry error 1.0e-7 instead of 1.5e-7 on random rotations) and scheduled
         // better by the compiler (f64 about 6% faster).
@@ -245,5 +248,61 @@ impl<T: Real> Matrix4<T> {
     #[inline]
     pub fn from_rotation_translation(q: Quaternion<T>, t: Vector3<T>) -> Self {
         Self::from_mat3_translation(q.to_mat3(), t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::test_util::{same_bits, xorshift};
+    use crate::DQuat;
+
+    fn entries(q: DQuat) -> [f64; 9] {
+        let m = q.to_mat3();
+        let [a, b, c] = [m.x_axis, m.y_axis, m.z_axis];
+        [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
+    }
+
+    /// f64 `to_mat3` (products as x2·y) equals the reference formula (x·y2) bit for bit:
+    /// unit and non-unit quaternions, signed zeros, subnormal, tiny and large components up to
+    /// 4e307, NaN and ±∞; and differs, as documented, only where a doubled component overflows.
+    #[test]
+    fn to_mat3_f64_matches_reference_bitwise() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            5e-324,
+            -2e-310,
+            1e-300,
+            -3e-160,
+            1e154,
+            4e307,
+            -4e307,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let mut st = 0x9e37_79b9_7f4a_7c15u64;
+        for i in 0..300_000 {
+            let mut u = || (xorshift(&mut st) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            let mut q = [u(), u(), u(), u()];
+            if i % 3 == 0 {
+                let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+                q = q.map(|x| x / n);
+            }
+            if i % 7 == 0 {
+                let k = xorshift(&mut st) as usize;
+                q[k % 4] = specials[(k >> 8) % specials.len()];
+                q[(k >> 4) % 4] = specials[(k >> 16) % specials.len()];
+            }
+            let (got, want) = (entries(DQuat::from_array(q)), crate::simd::mat3::to_mat3_ref(q));
+            assert!(same_bits(got, want), "{q:?}: {got:?}, reference {want:?}");
+        }
+        // 2x overflows: x2·y = ∞·1e-308 = ∞, the reference's x·2y ≈ 2 (m1 = xy + wz).
+        let q = [1e308, 1e-308, 0.0, 0.0];
+        assert_eq!(entries(DQuat::from_array(q))[1], f64::INFINITY);
+        assert_eq!(crate::simd::mat3::to_mat3_ref(q)[1], 1e308 * (1e-308 + 1e-308));
     }
 }

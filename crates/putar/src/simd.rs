@@ -2561,7 +2561,8 @@ pub(crate) mod mat3 {
         }
     }
 
-    /// The reference formula (the generic `to_mat3`) on arrays.
+    /// The reference formula on arrays, products as x·y2 (the f64 `to_mat3` forms x2·y: the
+    /// same bits unless a doubled component overflows).
     #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
     #[inline(always)]
     pub(crate) fn to_mat3_ref<T: crate::Real>(q: [T; 4]) -> [T; 9] {
