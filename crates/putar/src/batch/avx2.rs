@@ -746,6 +746,14 @@ impl Lanes for F64x4 {
         }
     }
     #[inline(always)]
+    fn load_quat_for_mat3(q: &[Quaternion<f64>]) -> [Self; 4] {
+        assert!(q.len() >= 4);
+        // SAFETY: 4 repr(C) quaternions are 16 contiguous f64 (128 bytes) in bounds
+        // (asserted); AVX per the invariant.
+        let [x, y, z, w] = unsafe { load_quat_blend_f64(q.as_ptr() as *const f64) };
+        [F64x4(x), F64x4(y), F64x4(z), F64x4(w)]
+    }
+    #[inline(always)]
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<f64>]) {
         assert!(out.len() >= 4);
         let [x, y, z, w] = [r[0].0, r[1].0, r[2].0, r[3].0];
@@ -784,8 +792,107 @@ impl Lanes for F64x4 {
     #[inline(always)]
     fn store_mat3_aligned(r: [Self; 9], out: &mut [Matrix3<f64>]) {
         let p = aligned_start(out, 4);
-        // SAFETY: as in `stream_mat3`.
-        unsafe { write_whole::<false, _, 9>(p, mat3_wholes_f64(r)) }
+        // SAFETY: 36 f64 (4 matrices, asserted) in bounds of the exclusive slice, starting
+        // on a 32-byte boundary (asserted). AVX per the invariant.
+        unsafe { store_mat3_split_f64(p, mat3_pairs_f64(r)) }
+    }
+}
+
+/// The x, y, z, w registers of 4 quaternions at `p`, as `load_quat` (same registers), with
+/// the pairs `(q0.xy | q2.xy)`, … that `load_quat` builds with `vinsertf128` from memory
+/// each built from a 16-byte load, a 16-byte broadcast load and a blend instead. On Zen 3
+/// `vinsertf128` issues at one per cycle on the cross-lane unit that `to_mat3`'s stores
+/// need, while a broadcast load is a plain load and a blend runs on any FP pipe. Assembly,
+/// because the compiler folds the broadcast and blend back into `vinsertf128`, and (unpacks
+/// included) so that the loop carries the 4 transposed registers, not the 4 loaded ones (it
+/// sank the unpacks into the next iteration and spilled).
+///
+/// # Safety
+/// 128 bytes at `p` readable; AVX (module invariant).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn load_quat_blend_f64(p: *const f64) -> [__m256d; 4] {
+    let (x, y, z, w): (__m256d, __m256d, __m256d, __m256d);
+    // SAFETY: the caller's contract: reads 16-byte pieces of the 128 bytes at p.
+    unsafe {
+        // Six registers: the pairs are built in y, z (q0/q2 and q1/q3 .xy) and w, u (.zw),
+        // then unpacked in place.
+        core::arch::asm!(
+            "vmovupd {y:x}, [{p}]",
+            "vbroadcastf128 {t}, [{p} + 64]",
+            "vblendpd {y}, {y}, {t}, 12",
+            "vmovupd {z:x}, [{p} + 32]",
+            "vbroadcastf128 {t}, [{p} + 96]",
+            "vblendpd {z}, {z}, {t}, 12",
+            "vmovupd {w:x}, [{p} + 16]",
+            "vbroadcastf128 {t}, [{p} + 80]",
+            "vblendpd {w}, {w}, {t}, 12",
+            "vmovupd {u:x}, [{p} + 48]",
+            "vbroadcastf128 {t}, [{p} + 112]",
+            "vblendpd {u}, {u}, {t}, 12",
+            "vunpcklpd {x}, {y}, {z}",
+            "vunpckhpd {y}, {y}, {z}",
+            "vunpcklpd {z}, {w}, {u}",
+            "vunpckhpd {w}, {w}, {u}",
+            p = in(reg) p,
+            x = out(ymm_reg) x,
+            y = out(ymm_reg) y,
+            z = out(ymm_reg) z,
+            w = out(ymm_reg) w,
+            t = out(ymm_reg) _,
+            u = out(ymm_reg) _,
+            options(pure, readonly, nostack, preserves_flags),
+        )
+    };
+    [x, y, z, w]
+}
+
+/// Writes the pairs of `mat3_pairs_f64` (4 matrices, f64) to their 288 bytes at `p`: the
+/// first 128 bytes (pairs 0–7, all in low halves) as eight 16-byte stores of the low halves,
+/// which need no shuffle, the rest as five whole 32-byte blocks (one blend, four
+/// `vperm2f128`). `mat3_wholes_f64` spends nine cross-lane shuffles (`vinsertf128`,
+/// `vperm2f128`: one per cycle on Zen 3) where this spends four, for four more stores: f64
+/// `to_mat3` is bound by its FP pipes, not its stores. Assembly because the compiler pairs
+/// the 16-byte stores back into 32-byte ones, with the shuffles. With `load_quat_blend_f64`,
+/// 1,024-element f64 `to_mat3` went from 1.64–1.69 to 1.40–1.46 ns per element
+/// (same-process A/B on Zen 3).
+///
+/// # Safety
+/// 288 bytes at `p` writable, `p` 32-byte aligned; AVX (module invariant).
+#[inline]
+#[target_feature(enable = "avx2")]
+unsafe fn store_mat3_split_f64(p: *mut f64, c: [__m256d; 9]) {
+    let mid = _mm256_blend_pd::<0b1100>(c[8], c[0]);
+    // SAFETY: the caller's contract: 288 writable bytes at p, 32-byte aligned (so every
+    // 16-byte offset is 16-byte aligned and every 32-byte one 32-byte aligned).
+    unsafe {
+        core::arch::asm!(
+            "vmovapd [{p}], {c0:x}",
+            "vmovapd [{p} + 16], {c1:x}",
+            "vmovapd [{p} + 32], {c2:x}",
+            "vmovapd [{p} + 48], {c3:x}",
+            "vmovapd [{p} + 64], {c4:x}",
+            "vmovapd [{p} + 80], {c5:x}",
+            "vmovapd [{p} + 96], {c6:x}",
+            "vmovapd [{p} + 112], {c7:x}",
+            "vmovapd [{p} + 128], {mid}",
+            p = in(reg) p,
+            c0 = in(ymm_reg) c[0],
+            c1 = in(ymm_reg) c[1],
+            c2 = in(ymm_reg) c[2],
+            c3 = in(ymm_reg) c[3],
+            c4 = in(ymm_reg) c[4],
+            c5 = in(ymm_reg) c[5],
+            c6 = in(ymm_reg) c[6],
+            c7 = in(ymm_reg) c[7],
+            mid = in(ymm_reg) mid,
+            options(nostack, preserves_flags),
+        );
+        // The high halves: whole blocks of two (c[0]'s went into `mid`).
+        _mm256_store_pd(p.add(20), _mm256_permute2f128_pd::<0x31>(c[1], c[2]));
+        _mm256_store_pd(p.add(24), _mm256_permute2f128_pd::<0x31>(c[3], c[4]));
+        _mm256_store_pd(p.add(28), _mm256_permute2f128_pd::<0x31>(c[5], c[6]));
+        _mm256_store_pd(p.add(32), _mm256_permute2f128_pd::<0x31>(c[7], c[8]));
     }
 }
 

@@ -239,6 +239,12 @@ pub(crate) trait Lanes:
     fn prefetch_write<E>(_p: *const E) {}
     /// `N` quaternions as x, y, z, w registers.
     fn load_quat(q: &[Quaternion<Self::S>]) -> [Self; 4];
+    /// As `load_quat` (same registers), for the `to_mat3` loop with `store_mat3_aligned`:
+    /// backends may load in a way that leaves the cross-lane unit to the stores.
+    #[inline(always)]
+    fn load_quat_for_mat3(q: &[Quaternion<Self::S>]) -> [Self; 4] {
+        Self::load_quat(q)
+    }
     /// Stores x, y, z, w registers as `N` quaternions.
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]);
     /// As `load_quat`, with the quaternions in a lane order of the backend's choosing (the
@@ -1073,6 +1079,38 @@ fn to_mat3_partial<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) 
     out[..n].copy_from_slice(&tm[..n]);
 }
 
+/// Whole groups of `to_mat3` (`q.len()` a multiple of `N`, as `out`'s), stored with
+/// `store_mat3_aligned` (`ALIGNED`: `out` starts on a `MAT3_ALIGN` boundary) or `store_mat3`.
+/// Software-pipelined: group g + 1 is loaded before group g is computed and stored, so the
+/// next loads overlap this group's arithmetic, shuffles and stores (the out-of-order window
+/// alone does not do it). Computing g + 1 ahead as well was faster in some processes but
+/// spilled registers to the stack, whose address then decided the speed: one stage keeps
+/// every value in registers.
+#[inline(always)]
+fn mat3_groups<L: Lanes, const ALIGNED: bool>(qg: &[Quaternion<L::S>], og: &mut [Matrix3<L::S>]) {
+    let groups = qg.len() / L::N;
+    if groups == 0 {
+        return;
+    }
+    let load = |q: &[Quaternion<L::S>]| if ALIGNED { L::load_quat_for_mat3(q) } else { L::load_quat(q) };
+    let store = |m: [L; 9], o: &mut [Matrix3<L::S>]| {
+        if ALIGNED {
+            L::store_mat3_aligned(m, o)
+        } else {
+            L::store_mat3(m, o)
+        }
+    };
+    let mut ld = load(qg);
+    let (body, last) = og.split_at_mut((groups - 1) * L::N);
+    for (g, o) in body.chunks_exact_mut(L::N).enumerate() {
+        prefetch_write_ahead::<L, _>(o);
+        let cur = ld;
+        ld = load(&qg[(g + 1) * L::N..]);
+        store(mat3_lanes(cur), o);
+    }
+    store(mat3_lanes(ld), last);
+}
+
 #[inline(always)]
 pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) {
     #[inline(always)]
@@ -1111,31 +1149,16 @@ pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>
         let (qp, q) = q.split_at(a);
         to_mat3_partial::<L>(qp, pre);
         let aligned = (addr + a * size) % L::MAT3_ALIGN == 0;
-        let store = |m: [L; 9], o: &mut [Matrix3<L::S>]| {
-            if aligned {
-                L::store_mat3_aligned(m, o)
-            } else {
-                L::store_mat3(m, o)
-            }
-        };
-        // Software-pipelined: group g + 1 is loaded before group g is computed and stored, so
-        // the next loads overlap this group's arithmetic, shuffles and stores (the
-        // out-of-order window alone does not do it). Computing g + 1 ahead as well was faster
-        // in some processes but spilled registers to the stack, whose address then decided
-        // the speed: one stage keeps every value in registers.
         let groups = q.len() / L::N;
         let (qg, qr) = q.split_at(groups * L::N);
         let (og, or) = out.split_at_mut(groups * L::N);
-        if groups > 0 {
-            let mut ld = L::load_quat(qg);
-            let (body, last) = og.split_at_mut((groups - 1) * L::N);
-            for (g, o) in body.chunks_exact_mut(L::N).enumerate() {
-                prefetch_write_ahead::<L, _>(o);
-                let cur = ld;
-                ld = L::load_quat(&qg[(g + 1) * L::N..]);
-                store(mat3_lanes(cur), o);
-            }
-            store(mat3_lanes(ld), last);
+        // One loop per store kind rather than a branch per group: with both store paths in
+        // one loop body the registers of the split stores spilled (f64: 1.67 → 1.96 ns per
+        // element).
+        if aligned {
+            mat3_groups::<L, true>(qg, og);
+        } else {
+            mat3_groups::<L, false>(qg, og);
         }
         to_mat3_partial::<L>(qr, or);
     }

@@ -1324,6 +1324,85 @@ mod tests {
         check!(f64);
     }
 
+    /// `to_mat3`'s results do not depend on where the input starts: the f64 AVX2 loop loads
+    /// its quaternions as 16-byte pieces (a load, a broadcast load and a blend), so every
+    /// 8-byte phase of the input against 32 bytes is tried, against every phase of the
+    /// output, bit for bit against the same call on a copy of the input at phase 0, and the
+    /// values against the scalar matrices (within 4 ulp-ish: 1e-15 on unit quaternions).
+    #[cfg(feature = "std")]
+    #[test]
+    fn to_mat3_results_do_not_depend_on_the_input_start() {
+        type Q = crate::Quaternion<f64>;
+        type M = crate::Matrix3<f64>;
+        /// Quaternions after `P` f64 of padding in a 32-byte aligned block: the slice starts
+        /// at byte 8·P mod 32.
+        #[repr(C, align(32))]
+        struct Placed<const P: usize> {
+            _pad: [f64; P],
+            q: [Q; 1100],
+        }
+        fn run<const P: usize>(src: &[Q], n: usize, out_off: usize, b: Backend) -> (usize, Vec<M>) {
+            let mut placed = alloc::boxed::Box::new(Placed::<P> { _pad: [0.0; P], q: [Q::IDENTITY; 1100] });
+            placed.q[..n].copy_from_slice(&src[..n]);
+            let q = &placed.q[..n];
+            let fill = M::from_cols(crate::Vector3::X, crate::Vector3::X, crate::Vector3::X);
+            let mut buf = vec![fill; n + out_off + 1];
+            (<f64 as BatchReal>::kernels(b).to_mat3)(q, &mut buf[out_off..out_off + n]);
+            assert!(buf[..out_off].iter().chain(&buf[out_off + n..]).all(|m| *m == fill));
+            (q.as_ptr() as usize % 32, buf[out_off..out_off + n].to_vec())
+        }
+        let bits = |m: &[M]| -> Vec<u64> {
+            m.iter()
+                .flat_map(|m| {
+                    let (a, b, c) = (m.x_axis, m.y_axis, m.z_axis);
+                    [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z].map(f64::to_bits)
+                })
+                .collect()
+        };
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut r = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let src: Vec<Q> = (0..1100)
+            .map(|_| {
+                let v = [r(), r(), r(), r()];
+                let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                Q { x: v[0] / l, y: v[1] / l, z: v[2] / l, w: v[3] / l }
+            })
+            .collect();
+        for b in Backend::ALL.into_iter().filter(|b| b.is_available()) {
+            for n in [0usize, 1, 7, 8, 9, 15, 16, 17, 1023, 1024] {
+                for out_off in 0..4 {
+                    let (p0, want) = run::<0>(&src, n, out_off, b);
+                    assert_eq!(p0, 0);
+                    for (i, (q, m)) in src.iter().zip(&want).enumerate() {
+                        let e = q.to_mat3();
+                        let d = (m.x_axis - e.x_axis).length()
+                            + (m.y_axis - e.y_axis).length()
+                            + (m.z_axis - e.z_axis).length();
+                        assert!(d < 1e-15, "{} n={n} out_off={out_off} i={i}: off by {d}", b.name());
+                    }
+                    let others = [
+                        run::<1>(&src, n, out_off, b),
+                        run::<2>(&src, n, out_off, b),
+                        run::<3>(&src, n, out_off, b),
+                    ];
+                    for (k, (p, got)) in others.iter().enumerate() {
+                        assert_eq!(*p, 8 * (k + 1), "input phase");
+                        assert!(
+                            bits(got) == bits(&want),
+                            "{} n={n} out_off={out_off}: input at phase {p} changed bits",
+                            b.name()
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     /// `rotate_each` on every backend gives, bit for bit, the lane formulas (fused on AVX2,
     /// unfused on SSE2) for the whole groups from the start and the scalar formulas for the
     /// rest, whatever the output's alignment (the aligned head and leftover go through padded
