@@ -745,6 +745,7 @@ impl Lanes for F64x4 {
             ]
         }
     }
+    const MAT3_LOOP_PER_STORE: bool = true;
     #[inline(always)]
     fn load_quat_for_mat3(q: &[Quaternion<f64>]) -> [Self; 4] {
         assert!(q.len() >= 4);

@@ -245,6 +245,11 @@ pub(crate) trait Lanes:
     fn load_quat_for_mat3(q: &[Quaternion<Self::S>]) -> [Self; 4] {
         Self::load_quat(q)
     }
+    /// Whether `to_mat3` runs one group loop per store kind (aligned or not) instead of
+    /// choosing per group: f64 AVX2 spilled its split stores' registers in the shared loop
+    /// (1.49–1.56 vs 1.40–1.47 ns per element at 1,024), while f32 AVX2 got slower with two
+    /// loops (1.13–1.18 → 1.24–1.29), same-process A/B.
+    const MAT3_LOOP_PER_STORE: bool = false;
     /// Stores x, y, z, w registers as `N` quaternions.
     fn store_quat(r: [Self; 4], out: &mut [Quaternion<Self::S>]);
     /// As `load_quat`, with the quaternions in a lane order of the backend's choosing (the
@@ -1079,22 +1084,34 @@ fn to_mat3_partial<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) 
     out[..n].copy_from_slice(&tm[..n]);
 }
 
+/// `mat3_groups` stores: all with `store_mat3_aligned`, all with `store_mat3`, or chosen per
+/// group by its `aligned` argument.
+const ALIGNED: u8 = 0;
+const UNALIGNED: u8 = 1;
+const EITHER: u8 = 2;
+
 /// Whole groups of `to_mat3` (`q.len()` a multiple of `N`, as `out`'s), stored with
-/// `store_mat3_aligned` (`ALIGNED`: `out` starts on a `MAT3_ALIGN` boundary) or `store_mat3`.
+/// `store_mat3_aligned` (`aligned`: `out` starts on a `MAT3_ALIGN` boundary) or `store_mat3`,
+/// `STORE` fixing the choice at compile time (`ALIGNED`, `UNALIGNED`) or not (`EITHER`).
 /// Software-pipelined: group g + 1 is loaded before group g is computed and stored, so the
 /// next loads overlap this group's arithmetic, shuffles and stores (the out-of-order window
 /// alone does not do it). Computing g + 1 ahead as well was faster in some processes but
 /// spilled registers to the stack, whose address then decided the speed: one stage keeps
 /// every value in registers.
 #[inline(always)]
-fn mat3_groups<L: Lanes, const ALIGNED: bool>(qg: &[Quaternion<L::S>], og: &mut [Matrix3<L::S>]) {
+fn mat3_groups<L: Lanes, const STORE: u8>(qg: &[Quaternion<L::S>], og: &mut [Matrix3<L::S>], aligned: bool) {
     let groups = qg.len() / L::N;
     if groups == 0 {
         return;
     }
-    let load = |q: &[Quaternion<L::S>]| if ALIGNED { L::load_quat_for_mat3(q) } else { L::load_quat(q) };
+    let aligned = match STORE {
+        ALIGNED => true,
+        UNALIGNED => false,
+        _ => aligned,
+    };
+    let load = |q: &[Quaternion<L::S>]| if aligned { L::load_quat_for_mat3(q) } else { L::load_quat(q) };
     let store = |m: [L; 9], o: &mut [Matrix3<L::S>]| {
-        if ALIGNED {
+        if aligned {
             L::store_mat3_aligned(m, o)
         } else {
             L::store_mat3(m, o)
@@ -1152,13 +1169,10 @@ pub(crate) fn to_mat3<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>
         let groups = q.len() / L::N;
         let (qg, qr) = q.split_at(groups * L::N);
         let (og, or) = out.split_at_mut(groups * L::N);
-        // One loop per store kind rather than a branch per group: with both store paths in
-        // one loop body the registers of the split stores spilled (f64: 1.67 → 1.96 ns per
-        // element).
-        if aligned {
-            mat3_groups::<L, true>(qg, og);
-        } else {
-            mat3_groups::<L, false>(qg, og);
+        match (L::MAT3_LOOP_PER_STORE, aligned) {
+            (true, true) => mat3_groups::<L, ALIGNED>(qg, og, true),
+            (true, false) => mat3_groups::<L, UNALIGNED>(qg, og, false),
+            (false, _) => mat3_groups::<L, EITHER>(qg, og, aligned),
         }
         to_mat3_partial::<L>(qr, or);
     }
