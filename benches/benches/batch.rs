@@ -38,12 +38,12 @@ fn inputs(n: usize) -> Inputs {
 fn group<'a>(c: &'a mut Criterion, name: String, n: usize) -> BenchmarkGroup<'a, WallTime> {
     let mut g = c.benchmark_group(name);
     g.throughput(Throughput::Elements(n as u64));
+    // One of ROUNDS rounds.
     if n > 1 << 20 {
-        g.warm_up_time(Duration::from_millis(200))
-            .measurement_time(Duration::from_millis(1000))
+        g.warm_up_time(Duration::from_millis(100))
+            .measurement_time(Duration::from_millis(500))
             .sample_size(10);
     } else {
-        // One of ROUNDS_1024 rounds.
         g.warm_up_time(Duration::from_millis(100))
             .measurement_time(Duration::from_millis(300))
             .sample_size(10);
@@ -51,13 +51,13 @@ fn group<'a>(c: &'a mut Criterion, name: String, n: usize) -> BenchmarkGroup<'a,
     g
 }
 
-/// Rounds of the 1,024-element groups: all of them (f32, then f64) are measured, then all of
-/// them again, so each library's loop is sampled at three moments minutes apart. This VM has
-/// machine-wide slow spells lasting seconds (a memset of the same 72 KB slows from 0.84 to 1.2 ns
-/// per element with them), and one measurement per library can put a whole library inside one.
-/// The report takes the fastest sample over the rounds. The 16M groups run once (their
-/// samples take long enough to straddle spells).
-const ROUNDS_1024: usize = 3;
+/// Rounds: all the 1,024-element groups (f32, then f64) are measured, then all of them again,
+/// and likewise the 16M groups, so each library's loop (and each copy reference) is sampled
+/// at three moments minutes apart. This VM has machine-wide slow spells lasting seconds (a
+/// memset of the same 72 KB slows from 0.84 to 1.2 ns per element with them; the memory
+/// bandwidth a 16M copy gets varies as much), and one measurement per library can put a whole
+/// library inside one. The report takes the fastest sample over the rounds.
+const ROUNDS: usize = 3;
 
 thread_local! {
     /// The round being measured (the `@<round>` of every function id).
@@ -607,12 +607,14 @@ fn bench_f64(c: &mut Criterion) {
 
 fn main() {
     let mut c = Criterion::default().configure_from_args();
-    for round in 0..ROUNDS_1024 {
+    for round in 0..ROUNDS {
         ROUND.with(|r| r.set(round));
         bench_size(&mut c, 1024, "1024");
         bench_f64(&mut c);
     }
-    ROUND.with(|r| r.set(0));
-    bench_size(&mut c, 1 << 24, "16M");
+    for round in 0..ROUNDS {
+        ROUND.with(|r| r.set(round));
+        bench_size(&mut c, 1 << 24, "16M");
+    }
     c.final_summary();
 }

@@ -182,8 +182,9 @@ fn main() {
         md,
         "- Settings: each time is the fastest of criterion's samples (each sample the mean of many \
          iterations). Single operations: every library measured in 3 interleaved rounds (library after \
-         library, then again), each 0.1 s warm-up and 0.4 s measurement in 10 samples. Batch kernels: 20 \
-         samples in 0.7 s (10 in 1 s for 16M) after 0.3 s warm-up. The machine is a shared 2-core VM with \
+         library, then again), each 0.1 s warm-up and 0.4 s measurement in 10 samples. Batch kernels: 3 rounds of \
+         all the 1,024-element groups, then 3 of the 16M ones (each library and copy reference 0.1 s \
+         warm-up and 10 samples in 0.3 s, 0.5 s for 16M, per round). The machine is a shared 2-core VM with \
          machine-wide slow spells lasting seconds, and criterion measures one library after another: the \
          rounds spread each library over the group's time and the fastest sample is the one least touched \
          by interference, for every library alike (criterion's own medians are in target/criterion). \
