@@ -1182,6 +1182,17 @@ mod tests {
     use crate::test_util::{same_bits, xorshift};
     use crate::Quat;
 
+    /// Asserts that `Quat::inverse` and `Quat::normalize` of `q` equal the reference bit for
+    /// bit: its hot formula where ‖q‖² is in range, the rescaling path elsewhere.
+    fn assert_inverse_normalize_bitwise(q: [f32; 4]) {
+        let quat = Quat::from_array(q);
+        let inv_ref = inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
+        let norm_ref = normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
+        let (inv, norm) = (quat.inverse().to_array(), quat.normalize().to_array());
+        assert!(same_bits(inv, inv_ref), "inverse of {q:?}: {inv:?}, reference {inv_ref:?}");
+        assert!(same_bits(norm, norm_ref), "normalize of {q:?}: {norm:?}, reference {norm_ref:?}");
+    }
+
     /// The SIMD inverse and normalize (hot path and cold path) equal the scalar reference bit
     /// for bit: its hot formula where ‖q‖² is in range, the rescaling path elsewhere (zero,
     /// subnormal, huge, NaN and infinite norms).
@@ -1202,13 +1213,7 @@ mod tests {
         let (mut hot, mut cold) = (0, 0);
         for _ in 0..200_000 {
             let q = [next(), next(), next(), next()];
-            let quat = Quat::from_array(q);
-            let inv_ref = inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
-            let norm_ref =
-                normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
-            let (i, n) = (quat.inverse().to_array(), quat.normalize().to_array());
-            assert!(same_bits(i, inv_ref), "inverse of {q:?}: {i:?}, reference {inv_ref:?}");
-            assert!(same_bits(n, norm_ref), "normalize of {q:?}: {n:?}, reference {norm_ref:?}");
+            assert_inverse_normalize_bitwise(q);
             if inverse_in_range_f32_ref(q).is_some() {
                 hot += 1;
             } else {
@@ -1291,13 +1296,7 @@ mod tests {
         for i in 0..EDGE_F32.len().pow(4) {
             let q: [f32; 4] =
                 core::array::from_fn(|k| EDGE_F32[i / EDGE_F32.len().pow(k as u32) % EDGE_F32.len()]);
-            let quat = Quat::from_array(q);
-            let inv_ref = inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
-            let norm_ref =
-                normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
-            let (inv, norm) = (quat.inverse().to_array(), quat.normalize().to_array());
-            assert!(same_bits(inv, inv_ref), "inverse of {q:?}: {inv:?}, reference {inv_ref:?}");
-            assert!(same_bits(norm, norm_ref), "normalize of {q:?}: {norm:?}, reference {norm_ref:?}");
+            assert_inverse_normalize_bitwise(q);
             if super::in_range_f32(norm2(q)) {
                 hot += 1;
             } else {
@@ -1330,17 +1329,7 @@ mod tests {
                     let inside = super::in_range_f32(norm2(q));
                     assert_eq!(inside, if bi == 0 { n2 > lo } else { n2 < hi }, "{q:?}: n2 bits {n2:#x}");
                     seen[bi][inside as usize] += 1;
-                    let quat = Quat::from_array(q);
-                    let inv_ref =
-                        inverse_in_range_f32_ref(q).unwrap_or_else(|| quat.inverse_rescaled().to_array());
-                    let norm_ref =
-                        normalize_in_range_f32_ref(q).unwrap_or_else(|| quat.normalize_rescaled().to_array());
-                    let (inv, norm) = (quat.inverse().to_array(), quat.normalize().to_array());
-                    assert!(same_bits(inv, inv_ref), "inverse of {q:?}: {inv:?}, reference {inv_ref:?}");
-                    assert!(
-                        same_bits(norm, norm_ref),
-                        "normalize of {q:?}: {norm:?}, reference {norm_ref:?}"
-                    );
+                    assert_inverse_normalize_bitwise(q);
                 }
             }
         }
