@@ -544,6 +544,15 @@ pub(crate) fn rotate_in_place<L: Lanes>(q: Quaternion<L::S>, v: &mut [Vector3<L:
     scalar::rotate_in_place(q, c.into_remainder());
 }
 
+/// `s` (1 to 8 elements) padded to a whole group of 8 with copies of its first element, so a
+/// partial group can run through the lane formulas (the padding lanes are discarded).
+#[inline(always)]
+fn pad8<E: Copy>(s: &[E]) -> [E; 8] {
+    let mut t = [s[0]; 8];
+    t[..s.len()].copy_from_slice(s);
+    t
+}
+
 /// Fewer than `N` elements of `rotate_each` with the lane formulas (the bits of a whole
 /// group), through a padded copy.
 #[inline(always)]
@@ -553,11 +562,8 @@ fn rotate_each_partial<L: Lanes>(q: &[Quaternion<L::S>], v: &[Vector3<L::S>], ou
         return;
     }
     assert!(n < L::N && L::N <= 8);
-    let (mut tq, mut tv) = ([q[0]; 8], [v[0]; 8]);
-    tq[..n].copy_from_slice(&q[..n]);
-    tv[..n].copy_from_slice(&v[..n]);
     let mut to = [Vector3::ZERO; 8];
-    L::store_vec3(rotate_lanes(L::load_quat(&tq), L::load_vec3(&tv)), &mut to);
+    L::store_vec3(rotate_lanes(L::load_quat(&pad8(&q[..n])), L::load_vec3(&pad8(&v[..n]))), &mut to);
     out[..n].copy_from_slice(&to[..n]);
 }
 
@@ -1085,10 +1091,8 @@ fn to_mat3_partial<L: Lanes>(q: &[Quaternion<L::S>], out: &mut [Matrix3<L::S>]) 
         return;
     }
     assert!(n < L::N && L::N <= 8);
-    let mut tq = [q[0]; 8];
-    tq[..n].copy_from_slice(&q[..n]);
     let mut tm = [Matrix3::ZERO; 8];
-    L::store_mat3(mat3_lanes(L::load_quat(&tq)), &mut tm);
+    L::store_mat3(mat3_lanes(L::load_quat(&pad8(&q[..n]))), &mut tm);
     out[..n].copy_from_slice(&tm[..n]);
 }
 
