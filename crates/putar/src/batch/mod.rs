@@ -1077,6 +1077,34 @@ mod tests {
     use alloc::vec;
     use alloc::vec::Vec;
 
+    /// Uniform numbers in [−1, 1) from a xorshift state (the bitwise kernel tests' inputs).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || (crate::test_util::xorshift(&mut s) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+
+    /// A unit quaternion (x, y, z, w) from four of `r`'s numbers, normalized in f64.
+    fn random_unit(r: &mut impl FnMut() -> f64) -> [f64; 4] {
+        let v = [r(), r(), r(), r()];
+        let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        v.map(|x| x / l)
+    }
+
+    /// Elements per register of backend `b` for scalars of `size` bytes (0 for the scalar
+    /// backend, which has no lane formulas).
+    fn lanes_per_register(b: Backend, size: usize) -> usize {
+        match b {
+            Backend::Scalar => 0,
+            Backend::Sse2 => 16 / size,
+            Backend::Avx2 => 32 / size,
+        }
+    }
+
+    /// True when `buf` still holds `fill` everywhere outside the output `off..off + n`.
+    fn untouched<E: PartialEq>(buf: &[E], off: usize, n: usize, fill: &E) -> bool {
+        buf[..off].iter().chain(&buf[off + n..]).all(|e| e == fill)
+    }
+
     /// The streaming flag of a split call is set only while its pieces run: afterwards no
     /// thread of the pool (nor the caller) still has it, so later small calls keep ordinary
     /// stores; during a large call every piece sees it, during a small split call none does.
@@ -1245,13 +1273,7 @@ mod tests {
                     ]
                 };
                 let same = |a: $t, b: $t| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
-                let mut s = 0x9e37_79b9_7f4a_7c15u64;
-                let mut r = move || {
-                    s ^= s << 13;
-                    s ^= s >> 7;
-                    s ^= s << 17;
-                    (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-                };
+                let mut r = uniform(0x9e37_79b9_7f4a_7c15);
                 let edge: [$t; 8] = [
                     0.0,
                     -0.0,
@@ -1264,11 +1286,7 @@ mod tests {
                 ];
                 let size = core::mem::size_of::<M>();
                 for b in Backend::ALL.into_iter().filter(|b| b.is_available()) {
-                    let n_lanes = match b {
-                        Backend::Scalar => 0,
-                        Backend::Sse2 => 16 / core::mem::size_of::<$t>(),
-                        Backend::Avx2 => 32 / core::mem::size_of::<$t>(),
-                    };
+                    let n_lanes = lanes_per_register(b, core::mem::size_of::<$t>());
                     let k = <$t as BatchReal>::kernels(b);
                     for n in [0usize, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 1023, 1024] {
                         for off in 0..9 {
@@ -1278,14 +1296,7 @@ mod tests {
                                         let e = edge[(i / 13) % edge.len()];
                                         Q { x: e, y: 0.5, z: -0.5, w: 0.5 }
                                     } else {
-                                        let v = [r(), r(), r(), r()];
-                                        let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-                                        Q {
-                                            x: (v[0] / l) as $t,
-                                            y: (v[1] / l) as $t,
-                                            z: (v[2] / l) as $t,
-                                            w: (v[3] / l) as $t,
-                                        }
+                                        Q::from_array(random_unit(&mut r).map(|x| x as $t))
                                     }
                                 })
                                 .collect();
@@ -1310,11 +1321,7 @@ mod tests {
                                     stringify!($t)
                                 );
                             }
-                            assert!(
-                                buf[..off].iter().chain(&buf[off + n..]).all(|m| *m == fill),
-                                "{} wrote outside",
-                                b.name()
-                            );
+                            assert!(untouched(&buf, off, n, &fill), "{} wrote outside", b.name());
                         }
                     }
                 }
@@ -1348,7 +1355,7 @@ mod tests {
             let fill = M::from_cols(crate::Vector3::X, crate::Vector3::X, crate::Vector3::X);
             let mut buf = vec![fill; n + out_off + 1];
             (<f64 as BatchReal>::kernels(b).to_mat3)(q, &mut buf[out_off..out_off + n]);
-            assert!(buf[..out_off].iter().chain(&buf[out_off + n..]).all(|m| *m == fill));
+            assert!(untouched(&buf, out_off, n, &fill), "{} wrote outside", b.name());
             (q.as_ptr() as usize % 32, buf[out_off..out_off + n].to_vec())
         }
         let bits = |m: &[M]| -> Vec<u64> {
@@ -1359,20 +1366,8 @@ mod tests {
                 })
                 .collect()
         };
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut r = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
-        let src: Vec<Q> = (0..1100)
-            .map(|_| {
-                let v = [r(), r(), r(), r()];
-                let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-                Q { x: v[0] / l, y: v[1] / l, z: v[2] / l, w: v[3] / l }
-            })
-            .collect();
+        let mut r = uniform(0x2545_f491_4f6c_dd1d);
+        let src: Vec<Q> = (0..1100).map(|_| Q::from_array(random_unit(&mut r))).collect();
         for b in Backend::ALL.into_iter().filter(|b| b.is_available()) {
             for n in [0usize, 1, 7, 8, 9, 15, 16, 17, 1023, 1024] {
                 for out_off in 0..4 {
@@ -1428,13 +1423,7 @@ mod tests {
                     [ma(qw, tx, vx) + cx, ma(qw, ty, vy) + cy, ma(qw, tz, vz) + cz]
                 };
                 let same = |a: $t, b: $t| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
-                let mut s = 0x2545_f491_4f6c_dd1du64;
-                let mut r = move || {
-                    s ^= s << 13;
-                    s ^= s >> 7;
-                    s ^= s << 17;
-                    (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-                };
+                let mut r = uniform(0x2545_f491_4f6c_dd1d);
                 let edge: [$t; 8] = [
                     0.0,
                     -0.0,
@@ -1447,26 +1436,12 @@ mod tests {
                 ];
                 let reference = <$t as BatchReal>::kernels(Backend::Scalar);
                 for b in Backend::ALL.into_iter().filter(|b| b.is_available()) {
-                    let n_lanes = match b {
-                        Backend::Scalar => 0,
-                        Backend::Sse2 => 16 / core::mem::size_of::<$t>(),
-                        Backend::Avx2 => 32 / core::mem::size_of::<$t>(),
-                    };
+                    let n_lanes = lanes_per_register(b, core::mem::size_of::<$t>());
                     let k = <$t as BatchReal>::kernels(b);
                     for n in [0usize, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 1023, 1024] {
                         for off in 0..9 {
-                            let q: Vec<Q> = (0..n)
-                                .map(|_| {
-                                    let v = [r(), r(), r(), r()];
-                                    let l = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-                                    Q {
-                                        x: (v[0] / l) as $t,
-                                        y: (v[1] / l) as $t,
-                                        z: (v[2] / l) as $t,
-                                        w: (v[3] / l) as $t,
-                                    }
-                                })
-                                .collect();
+                            let q: Vec<Q> =
+                                (0..n).map(|_| Q::from_array(random_unit(&mut r).map(|x| x as $t))).collect();
                             let v: Vec<V> = (0..n)
                                 .map(|i| {
                                     let e = edge[(i / 11) % edge.len()];
@@ -1495,11 +1470,7 @@ mod tests {
                                     stringify!($t)
                                 );
                             }
-                            assert!(
-                                buf[..off].iter().chain(&buf[off + n..]).all(|m| *m == fill),
-                                "{} wrote outside",
-                                b.name()
-                            );
+                            assert!(untouched(&buf, off, n, &fill), "{} wrote outside", b.name());
                         }
                     }
                 }
